@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.20)
+project(recoverdyn VERSION 0.1.0 LANGUAGES CXX)
+
+# recoverdyn has two halves with a one-way data flow:
+#   generator/ (GiNaC)  description -> symbolic model -> analysis / emitted code
+#   runtime/   (Eigen)  links the committed kernels in generated/, never needs GiNaC
+# RECOVERDYN_WITH_GENERATOR=OFF builds the runtime and generated kernels alone.
+option(RECOVERDYN_WITH_GENERATOR "Build the GiNaC-based generator and the recoverdyn CLI" ON)
+option(RECOVERDYN_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost REQUIRED)
+
+set(RECOVERDYN_WARNINGS -Wall -Wextra -Werror)
+
+# ---------------------------------------------------------------- generator
+if(RECOVERDYN_WITH_GENERATOR)
+  pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+  file(GLOB_RECURSE GENERATOR_SOURCES CONFIGURE_DEPENDS generator/*.cpp)
+  list(FILTER GENERATOR_SOURCES EXCLUDE REGEX "generator/cli/main\\.cpp$")
+  add_library(recoverdyn_generator STATIC ${GENERATOR_SOURCES})
+  target_include_directories(recoverdyn_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(recoverdyn_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt
+                        nlohmann_json::nlohmann_json Eigen3::Eigen)
+  target_compile_options(recoverdyn_generator PRIVATE ${RECOVERDYN_WARNINGS})
+
+  add_executable(recoverdyn generator/cli/main.cpp)
+  target_link_libraries(recoverdyn PRIVATE recoverdyn_generator recoverdyn_runtime CLI11::CLI11)
+  target_compile_options(recoverdyn PRIVATE ${RECOVERDYN_WARNINGS})
+  set_target_properties(recoverdyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
+
+# ---------------------------------------------------------------- runtime
+file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
+file(GLOB_RECURSE GENERATED_SOURCES CONFIGURE_DEPENDS generated/*.cpp)
+add_library(recoverdyn_runtime STATIC ${RUNTIME_SOURCES} ${GENERATED_SOURCES})
+target_include_directories(recoverdyn_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(recoverdyn_runtime PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp Boost::boost)
+target_compile_options(recoverdyn_runtime PRIVATE ${RECOVERDYN_WARNINGS})
+
+include(cmake/RecoverdynAddRobot.cmake OPTIONAL)
+
+# ---------------------------------------------------------------- tests
+if(RECOVERDYN_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 REQUIRED)
+  include(Catch)
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp tests/support/*.cpp)
+  if(NOT RECOVERDYN_WITH_GENERATOR)
+    list(FILTER TEST_SOURCES INCLUDE REGEX "tests/runtime_")
+  endif()
+  add_executable(recoverdyn_tests ${TEST_SOURCES})
+  target_include_directories(recoverdyn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(recoverdyn_tests PRIVATE Catch2::Catch2 recoverdyn_runtime)
+  if(RECOVERDYN_WITH_GENERATOR)
+    target_link_libraries(recoverdyn_tests PRIVATE recoverdyn_generator)
+  endif()
+  target_compile_definitions(recoverdyn_tests PRIVATE
+    RECOVERDYN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    RECOVERDYN_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_compile_options(recoverdyn_tests PRIVATE ${RECOVERDYN_WARNINGS})
+  catch_discover_tests(recoverdyn_tests)
+endif()

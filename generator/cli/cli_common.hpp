@@ -1,0 +1,39 @@
+// Shared plumbing of the recoverdyn subcommands: loading a robot with --set overrides,
+// reading value lists, printing expressions and writing output files atomically.
+#pragma once
+
+#include "generator/description/robot_description.hpp"
+
+#include <CLI/CLI.hpp>
+#include <ginac/ginac.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace recoverdyn::cli {
+
+// A user-input error found by the CLI itself: printed as "recoverdyn: <what>", exit status 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// --set name=value[,name=value...] (values exact, as in descriptions).
+std::map<std::string, GiNaC::ex> parse_overrides(const std::vector<std::string>& items);
+// Applies overrides to the description's defaults (unknown names are an error).
+void apply_overrides(RobotDescription& robot, const std::map<std::string, GiNaC::ex>& overrides);
+// "0.1,-0.2,3" -> doubles; every value finite.
+std::vector<double> parse_value_list(const std::string& text, const std::string& option);
+
+std::string to_text(const GiNaC::ex& e);
+std::string to_latex(const GiNaC::ex& e);
+
+// Writes `content` to `path` through a temporary file and rename(): never a half-written file.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+using CommandRunner = std::function<int()>;
+void register_derive(CLI::App& app, CommandRunner& run);
+void register_evaluate(CLI::App& app, CommandRunner& run);
+
+}  // namespace recoverdyn::cli

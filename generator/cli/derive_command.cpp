@@ -1,0 +1,169 @@
+// recoverdyn derive ROBOT.yaml [--latex] [--json]: the symbolic model in readable form.
+#include "generator/cli/cli_common.hpp"
+#include "generator/description/description_reader.hpp"
+#include "generator/dynamics/symbolic_dynamics.hpp"
+#include "generator/symbolic/expression_tape.hpp"
+#include "generator/symbolic/trig_canonical.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace recoverdyn::cli {
+
+namespace {
+
+struct DeriveOptions {
+  std::string robot;
+  bool latex = false;
+  bool json = false;
+  std::vector<std::string> set;
+  std::size_t max_nodes = 400;
+};
+
+// Entries small enough are shown in canonical form (polynomials in c_j, s_j); larger ones
+// (spatial free-floating models) are reported by size: `generate` turns them into code.
+class Presenter {
+ public:
+  Presenter(const SymbolicDynamics& d, std::size_t max_nodes)
+      : canon_(d.coordinates), max_nodes_(max_nodes) {
+    for (const auto& c : d.coordinates) {
+      if (c.trigonometric()) {
+        inputs_.push_back(c.c);
+        inputs_.push_back(c.s);
+      } else {
+        inputs_.push_back(c.q);
+      }
+      inputs_.push_back(c.qd);
+    }
+    for (const auto& s : d.parameter_symbols()) inputs_.push_back(s);
+  }
+  std::optional<GiNaC::ex> form(const GiNaC::ex& e) const {
+    ExpressionTape tape(inputs_, {e});
+    if (tape.size() > max_nodes_ + inputs_.size()) return std::nullopt;
+    return canon_.canonical(e);
+  }
+  std::size_t nodes(const GiNaC::ex& e) const { return ExpressionTape(inputs_, {e}).size() - inputs_.size(); }
+
+ private:
+  TrigCanonicalizer canon_;
+  std::vector<GiNaC::symbol> inputs_;
+  std::size_t max_nodes_;
+};
+
+int run_derive(const DeriveOptions& o) {
+  RobotDescription robot = read_robot_description(o.robot);
+  apply_overrides(robot, parse_overrides(o.set));
+  SymbolicDynamics d = derive_dynamics(robot);
+  Presenter p(d, o.max_nodes);
+  const unsigned n = static_cast<unsigned>(d.dof());
+  auto show = [&](const GiNaC::ex& e) -> std::string {
+    auto f = p.form(e);
+    if (!f) return fmt::format("<{} shared subexpressions; see `recoverdyn generate`>", p.nodes(e));
+    return o.latex ? to_latex(*f) : to_text(*f);
+  };
+  std::string coordinate_list;
+  for (const auto& c : d.coordinates) coordinate_list += (coordinate_list.empty() ? "" : ", ") + c.name;
+
+  if (o.json) {
+    nlohmann::json j;
+    j["robot"] = robot.name;
+    j["base_mode"] = to_string(robot.base.mode);
+    j["coordinates"] = nlohmann::json::array();
+    for (const auto& c : d.coordinates) j["coordinates"].push_back(c.name);
+    j["notation"] = "cN = cos(qN), sN = sin(qN); qNd = dq_N/dt";
+    j["H"] = nlohmann::json::array();
+    for (unsigned i = 0; i < n; ++i) {
+      nlohmann::json row = nlohmann::json::array();
+      for (unsigned k = 0; k < n; ++k) row.push_back(show(d.inertia(i, k)));
+      j["H"].push_back(row);
+    }
+    j["christoffel"] = nlohmann::json::array();
+    for (unsigned i = 0; i < n; ++i)
+      for (unsigned a = 0; a < n; ++a)
+        for (unsigned b = a; b < n; ++b) {
+          const GiNaC::ex& c = d.velocity.christoffel[i][a][b];
+          auto f = p.form(c);
+          if (f && f->is_zero()) continue;
+          j["christoffel"].push_back({{"i", d.coordinates[i].name}, {"j", d.coordinates[a].name},
+                                      {"k", d.coordinates[b].name}, {"expr", show(c)}});
+        }
+    if (d.free_floating) {
+      auto map_json = [&](const GiNaC::matrix& m) {
+        nlohmann::json a = nlohmann::json::array();
+        for (unsigned r = 0; r < m.rows(); ++r) {
+          nlohmann::json row = nlohmann::json::array();
+          for (unsigned k = 0; k < m.cols(); ++k) row.push_back(show(m(r, k)));
+          a.push_back(row);
+        }
+        return a;
+      };
+      j["base_angular_velocity_map"] = map_json(d.free_floating->base_angular_map);
+      j["base_linear_velocity_map"] = map_json(d.free_floating->base_linear_map);
+    }
+    if (d.gravity) {
+      j["gravity"] = nlohmann::json::array();
+      for (unsigned i = 0; i < n; ++i) j["gravity"].push_back(show((*d.gravity)(i, 0)));
+    }
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+
+  const char* eq = o.latex ? " = " : " = ";
+  std::cout << fmt::format("robot {} ({} base, {} geometry): coordinates {}\n", robot.name, to_string(robot.base.mode),
+                           robot.geometry == Geometry::planar ? "planar" : "spatial", coordinate_list);
+  std::cout << "notation: cN = cos(qN), sN = sin(qN), qNd = time derivative of qN\n\n";
+  std::cout << "Inertia matrix H(q) (paper 1 eq. 1" << (d.free_floating ? ", momentum-reduced as in eqs. A2-A4" : "")
+            << "):\n";
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned k = i; k < n; ++k)
+      std::cout << fmt::format("  h_{}{}{}{}\n", d.coordinates[i].name, d.coordinates[k].name, eq, show(d.inertia(i, k)));
+  std::cout << "\nChristoffel symbols c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i), nonzero ones (j <= k):\n";
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned a = 0; a < n; ++a)
+      for (unsigned b = a; b < n; ++b) {
+        const GiNaC::ex& c = d.velocity.christoffel[i][a][b];
+        auto f = p.form(c);
+        if (f && f->is_zero()) continue;
+        std::cout << fmt::format("  c_{},{},{}{}{}\n", d.coordinates[i].name, d.coordinates[a].name,
+                                 d.coordinates[b].name, eq, show(c));
+      }
+  if (d.free_floating) {
+    const auto& ff = *d.free_floating;
+    std::cout << "\nBase velocity from momentum conservation (zero momentum, base frame):\n";
+    const char* wn[] = {"wx0", "wy0", "wz0"};
+    const char* vn[] = {"vx0", "vy0", "vz0"};
+    for (unsigned r = 0; r < ff.base_angular_map.rows(); ++r) {
+      GiNaC::ex w = 0;
+      for (unsigned k = 0; k < n; ++k) w += ff.base_angular_map(r, k) * d.coordinates[k].qd;
+      std::cout << fmt::format("  {}{}{}\n", ff.base_angular_map.rows() == 1 ? "theta0d" : wn[r], eq, show(w));
+    }
+    for (unsigned r = 0; r < ff.base_linear_map.rows(); ++r) {
+      GiNaC::ex v = 0;
+      for (unsigned k = 0; k < n; ++k) v += ff.base_linear_map(r, k) * d.coordinates[k].qd;
+      std::cout << fmt::format("  {}{}{}\n", vn[r], eq, show(v));
+    }
+  }
+  if (d.gravity) {
+    std::cout << "\nGravity vector g(q) = dV/dq:\n";
+    for (unsigned i = 0; i < n; ++i) std::cout << fmt::format("  g_{}{}{}\n", d.coordinates[i].name, eq, show((*d.gravity)(i, 0)));
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_derive(CLI::App& app, CommandRunner& run) {
+  auto o = std::make_shared<DeriveOptions>();
+  CLI::App* sub = app.add_subcommand("derive", "Derive H(q), Christoffel symbols and the base-velocity map symbolically");
+  sub->add_option("robot", o->robot, "robot description (YAML)")->required();
+  sub->add_flag("--latex", o->latex, "print expressions in LaTeX");
+  sub->add_flag("--json", o->json, "print one JSON object");
+  sub->add_option("--set", o->set, "override symbol defaults: name=value[,name=value]");
+  sub->add_option("--max-nodes", o->max_nodes, "largest expression (shared nodes) shown in canonical form");
+  sub->callback([o, &run] { run = [o] { return run_derive(*o); }; });
+}
+
+}  // namespace recoverdyn::cli

@@ -1,0 +1,39 @@
+// recoverdyn: symbolic dynamics, exact failure-recoverability analysis and code generation
+// for space manipulators. Each subcommand lives in its own *_command.cpp.
+#include "generator/cli/cli_common.hpp"
+#include "generator/description/description_error.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace recoverdyn;
+  CLI::App app{"recoverdyn - failure-recovery dynamics for space manipulators"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "recoverdyn 0.1.0");
+  cli::CommandRunner run;
+  cli::register_derive(app, run);
+  cli::register_evaluate(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return run ? run() : 0;
+  } catch (const DescriptionError& e) {
+    std::cerr << "recoverdyn: " << e.what() << "\n";
+    return 2;
+  } catch (const cli::UsageError& e) {
+    std::cerr << "recoverdyn: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "recoverdyn: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "recoverdyn: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,23 @@
+#include "generator/description/description_error.hpp"
+
+namespace recoverdyn {
+
+namespace {
+std::string format_message(const std::string& file, int line, const std::string& field,
+                           const std::string& reason) {
+  std::string out = file.empty() ? std::string("<input>") : file;
+  if (line > 0) out += ":" + std::to_string(line);
+  out += ": ";
+  if (!field.empty()) out += field + ": ";
+  return out + reason;
+}
+}  // namespace
+
+DescriptionError::DescriptionError(std::string file, int line, std::string field, std::string reason)
+    : std::runtime_error(format_message(file, line, field, reason)),
+      file_(std::move(file)),
+      line_(line),
+      field_(std::move(field)),
+      reason_(std::move(reason)) {}
+
+}  // namespace recoverdyn

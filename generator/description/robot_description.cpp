@@ -1,0 +1,28 @@
+#include "generator/description/robot_description.hpp"
+
+namespace recoverdyn {
+
+const char* to_string(BaseMode mode) {
+  switch (mode) {
+    case BaseMode::fixed: return "fixed";
+    case BaseMode::floating: return "floating";
+    case BaseMode::free_floating: return "free-floating";
+  }
+  return "?";
+}
+
+const char* to_string(JointType type) {
+  return type == JointType::revolute ? "revolute" : "prismatic";
+}
+
+GiNaC::exmap RobotDescription::default_substitution(
+    const std::map<std::string, GiNaC::ex>& overrides) const {
+  GiNaC::exmap m;
+  for (const auto& [name, sym] : symbols) {
+    auto it = overrides.find(name);
+    m[sym] = it != overrides.end() ? it->second : symbol_defaults.at(name);
+  }
+  return m;
+}
+
+}  // namespace recoverdyn

@@ -1,0 +1,89 @@
+// The robot description: what a user wrote in a robot YAML file, validated and with every number
+// held as an exact rational (or a named symbol with an exact default). Nothing here is symbolic
+// dynamics yet; generator/model turns a description into kinematics.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace recoverdyn {
+
+// A scalar parameter: a constant, or a named design symbol with a default value.
+// `value` is always exact (decimal text 0.333 is read as 333/1000).
+struct Parameter {
+  GiNaC::ex value;                  // exact default (a GiNaC rational, or an exact expression like pi/2)
+  std::optional<std::string> symbol;  // design symbol name when the parameter stays symbolic
+  // The expression the model uses: the symbol if there is one, else the value.
+  GiNaC::ex expr;
+};
+
+using Vector3P = std::array<Parameter, 3>;
+
+enum class Geometry { planar, spatial };
+enum class BaseMode { fixed, floating, free_floating };
+enum class JointType { revolute, prismatic };
+
+const char* to_string(BaseMode mode);
+const char* to_string(JointType type);
+
+// A rigid body's inertial data, in its own frame (the joint frame after the joint motion).
+struct InertialData {
+  Parameter mass;
+  Vector3P com;  // CM position in the body frame
+  // Inertia tensor about the CM in the body frame: [ixx, iyy, izz, ixy, ixz, iyz].
+  // Planar robots only use izz.
+  std::array<Parameter, 6> inertia;
+};
+
+// Where the joint sits in its parent body's frame: translation then fixed rotation
+// R = Rz(yaw) Ry(pitch) Rx(roll) (URDF convention); the joint then moves along/about `axis`.
+struct JointPlacement {
+  Vector3P xyz;
+  Vector3P rpy;
+  std::array<GiNaC::ex, 3> axis;  // exact unit vector in the joint frame
+};
+
+struct LinkDescription {
+  std::string name;        // body name
+  std::string joint_name;  // generalized coordinate name (q1, q2, ...)
+  JointType joint_type = JointType::revolute;
+  JointPlacement placement;
+  InertialData inertial;
+  bool actuated = true;
+  int line = 0;  // source line of the link entry, for messages
+};
+
+struct BaseDescription {
+  BaseMode mode = BaseMode::fixed;
+  InertialData inertial;  // meaningless for a fixed base
+  // Floating mode: which base coordinates are actuated (thrusters / reaction wheels).
+  std::map<std::string, bool> actuated;
+  int line = 0;
+};
+
+struct RobotDescription {
+  std::string name;
+  std::string source_file;
+  std::string description;
+  Geometry geometry = Geometry::spatial;
+  BaseDescription base;
+  JointPlacement mount;  // base frame -> parent frame of joint 1
+  Vector3P tip;          // end-effector point in the last link's frame (planar: l_N + r_N along x)
+  std::vector<LinkDescription> links;
+  std::optional<Vector3P> gravity;  // world-frame gravity acceleration (fixed bases only)
+  // Design symbols: name -> (symbol, default value). Each declared once.
+  std::map<std::string, GiNaC::symbol> symbols;
+  std::map<std::string, GiNaC::ex> symbol_defaults;
+  std::vector<std::string> symbol_order;  // declaration order, for deterministic output
+
+  // The substitution that gives every symbol its default value (or an override).
+  GiNaC::exmap default_substitution(const std::map<std::string, GiNaC::ex>& overrides = {}) const;
+  std::size_t joint_count() const { return links.size(); }
+};
+
+}  // namespace recoverdyn

@@ -1,0 +1,97 @@
+#include "generator/dynamics/numeric_evaluation.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace recoverdyn {
+
+using namespace GiNaC;
+
+DynamicsEvaluator::DynamicsEvaluator(const SymbolicDynamics& dynamics, const std::map<std::string, ex>& overrides)
+    : dynamics_(dynamics) {
+  const auto& coords = dynamics.coordinates;
+  n_ = coords.size();
+  for (const auto& c : coords) {
+    if (c.trigonometric()) {
+      inputs_.push_back(c.c);
+      inputs_.push_back(c.s);
+    } else {
+      inputs_.push_back(c.q);
+    }
+    inputs_.push_back(c.qd);
+  }
+  for (const auto& name : dynamics.robot->symbol_order) {
+    inputs_.push_back(dynamics.robot->symbols.at(name));
+    auto it = overrides.find(name);
+    ex v = it != overrides.end() ? it->second : dynamics.robot->symbol_defaults.at(name);
+    parameter_values_.push_back(ex_to<numeric>(v.evalf()).to_double());
+  }
+  for (const auto& [name, value] : overrides)
+    if (!dynamics.robot->symbols.count(name)) throw std::invalid_argument("unknown symbol '" + name + "' in --set");
+  std::vector<ex> outputs;
+  for (unsigned i = 0; i < n_; ++i)
+    for (unsigned j = 0; j < n_; ++j) outputs.push_back(dynamics.inertia(i, j));
+  for (unsigned i = 0; i < n_; ++i) outputs.push_back(dynamics.velocity.bias(i, 0));
+  outputs.push_back(dynamics.kinetic_energy);
+  for (unsigned i = 0; i < 3; ++i) outputs.push_back(dynamics.end_effector(i, 0));
+  if (dynamics.gravity)
+    for (unsigned i = 0; i < n_; ++i) outputs.push_back((*dynamics.gravity)(i, 0));
+  if (dynamics.free_floating) {
+    const auto& ff = *dynamics.free_floating;
+    n_base_angular_ = ff.base_angular_map.rows();
+    n_base_linear_ = ff.base_linear_map.rows();
+    for (unsigned r = 0; r < n_base_angular_; ++r) {
+      ex w = 0;
+      for (unsigned j = 0; j < n_; ++j) w += ff.base_angular_map(r, j) * coords[j].qd;
+      outputs.push_back(w);
+    }
+    for (unsigned r = 0; r < n_base_linear_; ++r) {
+      ex v = 0;
+      for (unsigned j = 0; j < n_; ++j) v += ff.base_linear_map(r, j) * coords[j].qd;
+      outputs.push_back(v);
+    }
+  }
+  tape_ = std::make_unique<ExpressionTape>(inputs_, outputs);
+}
+
+NumericDynamics DynamicsEvaluator::evaluate(const std::vector<double>& q, const std::vector<double>& qd) const {
+  if (q.size() != n_ || qd.size() != n_)
+    throw std::invalid_argument("expected " + std::to_string(n_) + " values for q and for qd");
+  std::vector<double> in;
+  in.reserve(inputs_.size());
+  for (std::size_t i = 0; i < n_; ++i) {
+    const Coordinate& c = dynamics_.coordinates[i];
+    if (c.trigonometric()) {
+      in.push_back(std::cos(q[i]));
+      in.push_back(std::sin(q[i]));
+    } else {
+      in.push_back(q[i]);
+    }
+    in.push_back(qd[i]);
+  }
+  in.insert(in.end(), parameter_values_.begin(), parameter_values_.end());
+  std::vector<double> out = tape_->evaluate(in);
+  NumericDynamics r;
+  for (const auto& c : dynamics_.coordinates) r.coordinates.push_back(c.name);
+  std::size_t k = 0;
+  r.H.assign(n_, std::vector<double>(n_));
+  for (std::size_t i = 0; i < n_; ++i)
+    for (std::size_t j = 0; j < n_; ++j) r.H[i][j] = out[k++];
+  r.bias.assign(out.begin() + k, out.begin() + k + n_);
+  k += n_;
+  r.kinetic_energy = out[k++];
+  r.end_effector.assign(out.begin() + k, out.begin() + k + 3);
+  k += 3;
+  if (dynamics_.gravity) {
+    r.gravity = std::vector<double>(out.begin() + k, out.begin() + k + n_);
+    k += n_;
+  }
+  if (dynamics_.free_floating) {
+    r.base_angular_velocity = std::vector<double>(out.begin() + k, out.begin() + k + n_base_angular_);
+    k += n_base_angular_;
+    r.base_linear_velocity = std::vector<double>(out.begin() + k, out.begin() + k + n_base_linear_);
+  }
+  return r;
+}
+
+}  // namespace recoverdyn

@@ -1,0 +1,44 @@
+// Numeric values of the symbolic model at a state, straight from the symbolic expressions
+// (compiled once to an ExpressionTape). This is `recoverdyn evaluate` and the reference the
+// generated kernels are tested against.
+#pragma once
+
+#include "generator/dynamics/symbolic_dynamics.hpp"
+#include "generator/symbolic/expression_tape.hpp"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace recoverdyn {
+
+struct NumericDynamics {
+  std::vector<std::string> coordinates;
+  std::vector<std::vector<double>> H;
+  std::vector<double> bias;  // C(q, qd) qd
+  double kinetic_energy = 0;
+  std::optional<std::vector<double>> gravity;
+  std::optional<std::vector<double>> base_angular_velocity;  // free-floating (base frame)
+  std::optional<std::vector<double>> base_linear_velocity;   // free-floating (base frame)
+  std::vector<double> end_effector;                          // base frame (fixed: world)
+};
+
+class DynamicsEvaluator {
+ public:
+  // overrides: design symbol -> exact value (defaults otherwise).
+  explicit DynamicsEvaluator(const SymbolicDynamics& dynamics,
+                             const std::map<std::string, GiNaC::ex>& overrides = {});
+  NumericDynamics evaluate(const std::vector<double>& q, const std::vector<double>& qd) const;
+  std::size_t tape_size() const { return tape_->size(); }
+
+ private:
+  const SymbolicDynamics& dynamics_;
+  std::vector<GiNaC::symbol> inputs_;
+  std::vector<double> parameter_values_;
+  std::unique_ptr<ExpressionTape> tape_;
+  std::size_t n_ = 0, n_base_angular_ = 0, n_base_linear_ = 0;
+};
+
+}  // namespace recoverdyn

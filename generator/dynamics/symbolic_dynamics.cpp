@@ -1,0 +1,133 @@
+#include "generator/dynamics/symbolic_dynamics.hpp"
+
+#include "generator/dynamics/gravity.hpp"
+
+namespace recoverdyn {
+
+using namespace GiNaC;
+
+namespace {
+matrix m_(const ex& e) { return ex_to<matrix>(e.evalm()); }
+
+ex quadratic_form(const matrix& H, const std::vector<Coordinate>& coordinates) {
+  const unsigned n = H.rows();
+  ex t = 0;
+  for (unsigned i = 0; i < n; ++i) {
+    t += H(i, i) * coordinates[i].qd * coordinates[i].qd / 2;
+    for (unsigned j = i + 1; j < n; ++j) t += H(i, j) * coordinates[i].qd * coordinates[j].qd;
+  }
+  return t;
+}
+
+bool base_actuated(const RobotDescription& robot, const std::string& name) {
+  auto it = robot.base.actuated.find(name);
+  return it != robot.base.actuated.end() && it->second;
+}
+}  // namespace
+
+std::vector<symbol> SymbolicDynamics::parameter_symbols() const {
+  std::vector<symbol> out;
+  for (const auto& name : robot->symbol_order) out.push_back(robot->symbols.at(name));
+  return out;
+}
+
+SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
+  SymbolicDynamics d;
+  d.robot = &robot;
+  d.kinematics = build_kinematics(robot);
+  const KinematicModel& kin = d.kinematics;
+  const bool planar = robot.geometry == Geometry::planar;
+  const unsigned n = static_cast<unsigned>(kin.joints.size());
+  d.end_effector = kin.end_effector;
+
+  switch (robot.base.mode) {
+    case BaseMode::fixed: {
+      d.coordinates = kin.joints;
+      d.full_blocks = mass_matrix_blocks(kin, false);
+      d.inertia = d.full_blocks.full;
+      d.velocity = velocity_terms(d.inertia, d.coordinates);
+      break;
+    }
+    case BaseMode::free_floating: {
+      d.coordinates = kin.joints;
+      d.full_blocks = mass_matrix_blocks(kin, true);
+      d.free_floating = reduce_free_floating(d.full_blocks, kin.total_mass);
+      d.inertia = d.free_floating->reduced_inertia;
+      d.velocity = velocity_terms(d.inertia, d.coordinates);
+      break;
+    }
+    case BaseMode::floating: {
+      d.full_blocks = mass_matrix_blocks(kin, true);
+      if (planar) {
+        // World-frame base coordinates (x0, y0, theta0): v_body = R(theta0)^T v_world.
+        std::vector<Coordinate> base = {
+            make_coordinate("x0", CoordinateKind::base_linear, true, base_actuated(robot, "x0")),
+            make_coordinate("y0", CoordinateKind::base_linear, true, base_actuated(robot, "y0")),
+            make_coordinate("theta0", CoordinateKind::base_angular, true, base_actuated(robot, "theta0"))};
+        const unsigned dim = 3 + n;
+        matrix T(dim, dim);
+        ex c0 = base[2].c, s0 = base[2].s;
+        T(0, 0) = c0;
+        T(0, 1) = s0;
+        T(1, 0) = -s0;
+        T(1, 1) = c0;
+        for (unsigned i = 2; i < dim; ++i) T(i, i) = 1;
+        matrix Hw = m_(T.transpose().mul(d.full_blocks.full).mul(T));
+        d.inertia = Hw;
+        d.coordinates = base;
+        d.coordinates.insert(d.coordinates.end(), kin.joints.begin(), kin.joints.end());
+        d.velocity = velocity_terms(d.inertia, d.coordinates);
+      } else {
+        // Base twist in the base frame as quasi-velocities: H does not depend on the base pose,
+        // and the base rows gain the Euler-Poincare terms
+        //   force:  w x p_v          torque: w x p_w + v x p_v     (p = H nu).
+        std::vector<Coordinate> base;
+        for (const char* name : {"x0", "y0", "z0"}) {
+          base.push_back(make_coordinate(name, CoordinateKind::base_linear, true, base_actuated(robot, name)));
+          base.back().quasi = true;
+        }
+        for (const char* name : {"rx0", "ry0", "rz0"}) {
+          base.push_back(make_coordinate(name, CoordinateKind::base_angular, true, base_actuated(robot, name)));
+          base.back().quasi = true;
+        }
+        d.quasi_velocity_base = true;
+        d.inertia = d.full_blocks.full;
+        d.coordinates = base;
+        d.coordinates.insert(d.coordinates.end(), kin.joints.begin(), kin.joints.end());
+        d.velocity = velocity_terms(d.inertia, d.coordinates);
+        const unsigned dim = 6 + n;
+        matrix nu(dim, 1);
+        for (unsigned i = 0; i < dim; ++i) nu(i, 0) = d.coordinates[i].qd;
+        matrix p = m_(d.inertia.mul(nu));
+        matrix pv = matrix{{p(0, 0)}, {p(1, 0)}, {p(2, 0)}}, pw = matrix{{p(3, 0)}, {p(4, 0)}, {p(5, 0)}};
+        matrix spv = skew(pv), spw = skew(pw);
+        // C_ad (skew-symmetric): rows 0-2: -[p_v]x on w; rows 3-5: -[p_v]x on v, -[p_w]x on w.
+        for (unsigned r = 0; r < 3; ++r)
+          for (unsigned c = 0; c < 3; ++c) {
+            d.velocity.coriolis(r, 3 + c) += -spv(r, c);
+            d.velocity.coriolis(3 + r, c) += -spv(r, c);
+            d.velocity.coriolis(3 + r, 3 + c) += -spw(r, c);
+          }
+        for (unsigned r = 0; r < 3; ++r) {
+          ex force = 0, torque = 0;
+          for (unsigned c = 0; c < 3; ++c) {
+            force += -spv(r, c) * nu(3 + c, 0);
+            torque += -spv(r, c) * nu(c, 0) - spw(r, c) * nu(3 + c, 0);
+          }
+          d.velocity.bias(r, 0) += force;
+          d.velocity.bias(3 + r, 0) += torque;
+        }
+      }
+      break;
+    }
+  }
+  d.kinetic_energy = quadratic_form(d.inertia, d.coordinates);
+  if (robot.gravity) {
+    GravityTerms g = gravity_terms(kin, robot, d.coordinates);
+    d.gravity = g.generalized_gravity;
+    d.potential_energy = g.potential_energy;
+  }
+  return d;
+}
+
+}  // namespace recoverdyn

@@ -1,0 +1,40 @@
+// The symbolic equations of motion of a described robot, H(q) qdd + C(q, qd) qd + g(q) = tau
+// (paper 1 eq. 1), in the coordinates the base mode implies:
+//   fixed          the joint coordinates
+//   floating       base coordinates (planar x0, y0, theta0; spatial base twist in the base frame:
+//                  vx0, vy0, vz0, wx0, wy0, wz0 as quasi-velocities) followed by the joints
+//   free-floating  the joint coordinates; the base is eliminated by momentum conservation
+#pragma once
+
+#include "generator/description/robot_description.hpp"
+#include "generator/dynamics/christoffel.hpp"
+#include "generator/dynamics/free_floating_reduction.hpp"
+#include "generator/dynamics/mass_matrix.hpp"
+#include "generator/model/kinematic_model.hpp"
+
+#include <optional>
+
+namespace recoverdyn {
+
+struct SymbolicDynamics {
+  const RobotDescription* robot = nullptr;
+  KinematicModel kinematics;
+  std::vector<Coordinate> coordinates;  // rows of H
+  bool quasi_velocity_base = false;     // spatial floating: base rows use the body twist
+  GiNaC::matrix inertia;                // H
+  GiNaC::ex kinetic_energy;             // 1/2 qd^T H qd
+  VelocityTerms velocity;               // Christoffel symbols, C, C qd (with the Euler-Poincare
+                                        // terms of a quasi-velocity base folded into C)
+  std::optional<GiNaC::matrix> gravity;      // g(q) = dV/dq for fixed bases in a gravity field
+  GiNaC::ex potential_energy = 0;
+  std::optional<FreeFloatingReduction> free_floating;  // free-floating bases
+  MassMatrixBlocks full_blocks;                         // with base twist (moving bases)
+  GiNaC::matrix end_effector;                           // position, base frame (fixed: world)
+
+  std::vector<GiNaC::symbol> parameter_symbols() const;  // design symbols in declaration order
+  std::size_t dof() const { return coordinates.size(); }
+};
+
+SymbolicDynamics derive_dynamics(const RobotDescription& robot);
+
+}  // namespace recoverdyn

@@ -1,0 +1,166 @@
+#include "generator/model/kinematic_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace recoverdyn {
+
+using namespace GiNaC;
+
+namespace {
+
+matrix column(const ex& x, const ex& y, const ex& z) { return matrix{{x}, {y}, {z}}; }
+
+matrix mat(const ex& e) { return ex_to<matrix>(e.evalm()); }
+
+// Exact (cos, sin) of an exact angle.
+std::pair<ex, ex> exact_cos_sin(const ex& angle) {
+  ex q = angle / Pi;
+  if (is_a<numeric>(q) && ex_to<numeric>(q).is_rational()) {
+    numeric k = ex_to<numeric>(q * 4);
+    if (k.is_integer()) return {cos(angle), sin(angle)};  // GiNaC evaluates these exactly
+  }
+  if (!is_a<numeric>(angle)) throw std::invalid_argument("rotation angles must be numbers");
+  // Rational point of the unit circle closest to the angle: t = tan(angle/2) as a rational.
+  long double a = ex_to<numeric>(angle.evalf()).to_double();
+  long double t = std::tan(a / 2);
+  const numeric scale("1000000000000000000");
+  numeric tq = numeric(static_cast<long>(std::llround(t * 1e9L))) / numeric(1000000000L);
+  // refine with a second 1e9 digit group for ~1e-18 precision
+  long double residual = (t - static_cast<long double>(std::llround(t * 1e9L)) / 1e9L) * 1e18L;
+  tq += numeric(static_cast<long>(std::llround(residual))) / scale;
+  numeric d = 1 + tq * tq;
+  return {(1 - tq * tq) / d, 2 * tq / d};
+}
+
+matrix rotation_about(const std::array<ex, 3>& axis, const ex& c, const ex& s) {
+  // Rodrigues: R = I + s [a]x + (1 - c) [a]x^2, written out for coordinate axes.
+  const ex &x = axis[0], &y = axis[1], &z = axis[2];
+  if (x.is_zero() && y.is_zero()) {
+    ex sz = z * s;
+    return matrix{{c, -sz, 0}, {sz, c, 0}, {0, 0, 1}};
+  }
+  if (x.is_zero() && z.is_zero()) {
+    ex sy = y * s;
+    return matrix{{c, 0, sy}, {0, 1, 0}, {-sy, 0, c}};
+  }
+  if (y.is_zero() && z.is_zero()) {
+    ex sx = x * s;
+    return matrix{{1, 0, 0}, {0, c, -sx}, {0, sx, c}};
+  }
+  ex v = 1 - c;
+  return matrix{{c + x * x * v, x * y * v - z * s, x * z * v + y * s},
+                {y * x * v + z * s, c + y * y * v, y * z * v - x * s},
+                {z * x * v - y * s, z * y * v + x * s, c + z * z * v}};
+}
+
+matrix vec(const Vector3P& v) { return column(v[0].expr, v[1].expr, v[2].expr); }
+
+matrix inertia_matrix(const std::array<Parameter, 6>& i) {
+  return matrix{{i[0].expr, i[3].expr, i[4].expr}, {i[3].expr, i[1].expr, i[5].expr}, {i[4].expr, i[5].expr, i[2].expr}};
+}
+
+}  // namespace
+
+matrix skew(const matrix& v) {
+  return matrix{{0, -v(2, 0), v(1, 0)}, {v(2, 0), 0, -v(0, 0)}, {-v(1, 0), v(0, 0), 0}};
+}
+
+matrix cross(const matrix& a, const matrix& b) {
+  return column(a(1, 0) * b(2, 0) - a(2, 0) * b(1, 0), a(2, 0) * b(0, 0) - a(0, 0) * b(2, 0),
+                a(0, 0) * b(1, 0) - a(1, 0) * b(0, 0));
+}
+
+matrix rpy_rotation(const ex& roll, const ex& pitch, const ex& yaw) {
+  auto [cr, sr] = exact_cos_sin(roll);
+  auto [cp, sp] = exact_cos_sin(pitch);
+  auto [cy, sy] = exact_cos_sin(yaw);
+  matrix rx = rotation_about({1, 0, 0}, cr, sr);
+  matrix ry = rotation_about({0, 1, 0}, cp, sp);
+  matrix rz = rotation_about({0, 0, 1}, cy, sy);
+  return rz.mul(ry).mul(rx);
+}
+
+KinematicModel build_kinematics(const RobotDescription& robot) {
+  KinematicModel m;
+  m.geometry = robot.geometry;
+  m.base_mode = robot.base.mode;
+  const std::size_t n = robot.links.size();
+  for (const auto& link : robot.links) {
+    CoordinateKind kind = link.joint_type == JointType::revolute ? CoordinateKind::revolute : CoordinateKind::prismatic;
+    m.joints.push_back(make_coordinate(link.joint_name, kind, false, link.actuated));
+  }
+
+  BodyKinematics base;
+  base.name = "base";
+  base.mass = robot.base.inertial.mass.expr;
+  base.rotation = ex_to<matrix>(unit_matrix(3));
+  base.origin = column(0, 0, 0);
+  base.com = column(0, 0, 0);
+  base.inertia = inertia_matrix(robot.base.inertial.inertia);
+  base.linear_jacobian = matrix(3, n);
+  base.angular_jacobian = matrix(3, n);
+  m.bodies.push_back(base);
+  m.total_mass = base.mass;
+
+  // Parent frame of joint 1 = mount frame.
+  matrix parent_rotation = rpy_rotation(robot.mount.rpy[0].expr, robot.mount.rpy[1].expr, robot.mount.rpy[2].expr);
+  matrix parent_origin = vec(robot.mount.xyz);
+  for (std::size_t k = 0; k < n; ++k) {
+    const LinkDescription& link = robot.links[k];
+    const Coordinate& q = m.joints[k];
+    const JointPlacement& pl = link.placement;
+    matrix joint_rotation = parent_rotation.mul(rpy_rotation(pl.rpy[0].expr, pl.rpy[1].expr, pl.rpy[2].expr));
+    matrix joint_origin = parent_origin.add(parent_rotation.mul(vec(pl.xyz)));
+    matrix local_axis = column(pl.axis[0], pl.axis[1], pl.axis[2]);
+    matrix axis = joint_rotation.mul(local_axis);
+    BodyKinematics body;
+    body.name = link.name;
+    body.mass = link.inertial.mass.expr;
+    if (q.kind == CoordinateKind::revolute) {
+      body.rotation = joint_rotation.mul(rotation_about(pl.axis, q.c, q.s));
+      body.origin = joint_origin;
+    } else {
+      body.rotation = joint_rotation;
+      body.origin = joint_origin.add(axis.mul_scalar(q.q));
+    }
+    body.com = body.origin.add(body.rotation.mul(vec(link.inertial.com)));
+    matrix local_inertia = inertia_matrix(link.inertial.inertia);
+    if (robot.geometry == Geometry::planar) {
+      // only izz matters; rotations are about z, so it is frame-invariant
+      body.inertia = local_inertia;
+    } else {
+      body.inertia = body.rotation.mul(local_inertia).mul(body.rotation.transpose());
+    }
+    m.joint_axes.push_back(axis);
+    m.joint_origins.push_back(joint_origin);
+    m.total_mass += body.mass;
+    m.bodies.push_back(body);
+    parent_rotation = body.rotation;
+    parent_origin = body.origin;
+  }
+  // Tip of the last link: planar l_N + r_N along its x axis; spatial: its frame origin.
+  m.end_effector = m.bodies.back().origin.add(m.bodies.back().rotation.mul(vec(robot.tip)));
+
+  // Jacobians: column j of body k (j <= k).
+  auto jacobians = [&](const matrix& point, matrix& jv, matrix& jw, std::size_t last) {
+    jv = matrix(3, n);
+    jw = matrix(3, n);
+    for (std::size_t j = 0; j <= last && j < n; ++j) {
+      matrix v = m.joints[j].kind == CoordinateKind::revolute
+                     ? cross(m.joint_axes[j], mat(point.sub(m.joint_origins[j])))
+                     : m.joint_axes[j];
+      for (int r = 0; r < 3; ++r) {
+        jv(r, j) = v(r, 0);
+        jw(r, j) = m.joints[j].kind == CoordinateKind::revolute ? m.joint_axes[j](r, 0) : ex(0);
+      }
+    }
+  };
+  for (std::size_t k = 1; k <= n; ++k)
+    jacobians(m.bodies[k].com, m.bodies[k].linear_jacobian, m.bodies[k].angular_jacobian, k - 1);
+  matrix unused;
+  jacobians(m.end_effector, m.end_effector_jacobian, unused, n - 1);
+  return m;
+}
+
+}  // namespace recoverdyn

@@ -1,0 +1,49 @@
+// Kinematics of the serial chain, symbolically, in the base (spacecraft) frame: rotations,
+// CM positions and the Jacobians that map joint rates to CM and angular velocities. The base
+// frame is the base CM frame; its motion (for floating and free-floating bases) enters the
+// dynamics separately (generator/dynamics/mass_matrix).
+#pragma once
+
+#include "generator/description/robot_description.hpp"
+#include "generator/symbolic/coordinates.hpp"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace recoverdyn {
+
+struct BodyKinematics {
+  std::string name;
+  GiNaC::ex mass;
+  GiNaC::matrix rotation{3, 3};          // body frame -> base frame
+  GiNaC::matrix origin{3, 1};            // body-frame origin, base frame
+  GiNaC::matrix com{3, 1};               // CM, base frame
+  GiNaC::matrix inertia{3, 3};           // about the CM, base-frame axes
+  GiNaC::matrix linear_jacobian{3, 1};   // 3 x N: CM velocity per joint rate
+  GiNaC::matrix angular_jacobian{3, 1};  // 3 x N: angular velocity per joint rate
+};
+
+struct KinematicModel {
+  Geometry geometry = Geometry::spatial;
+  BaseMode base_mode = BaseMode::fixed;
+  std::vector<Coordinate> joints;      // joint coordinates q1..qN
+  std::vector<BodyKinematics> bodies;  // [0] = base, [k] = link k
+  std::vector<GiNaC::matrix> joint_axes;     // unit axis of joint k, base frame
+  std::vector<GiNaC::matrix> joint_origins;  // a point on joint k's axis, base frame
+  GiNaC::matrix end_effector{3, 1};          // tip of the last link, base frame
+  GiNaC::matrix end_effector_jacobian{3, 1}; // 3 x N linear Jacobian of the tip (base at rest)
+  GiNaC::ex total_mass;
+};
+
+KinematicModel build_kinematics(const RobotDescription& robot);
+
+// Exact rotation matrix Rz(yaw) Ry(pitch) Rx(roll). Multiples of pi/4 are exact; other angles
+// are replaced by the nearest rational point of the circle (|error| < 1e-18 rad), which keeps
+// the matrix exactly orthogonal.
+GiNaC::matrix rpy_rotation(const GiNaC::ex& roll, const GiNaC::ex& pitch, const GiNaC::ex& yaw);
+GiNaC::matrix skew(const GiNaC::matrix& v);
+GiNaC::matrix cross(const GiNaC::matrix& a, const GiNaC::matrix& b);
+
+}  // namespace recoverdyn

@@ -1,0 +1,143 @@
+#include "generator/symbolic/expression_tape.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace recoverdyn {
+
+using namespace GiNaC;
+
+ExpressionTape::ExpressionTape(const std::vector<symbol>& inputs, const std::vector<ex>& outputs)
+    : inputs_(inputs) {
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    TapeOp op;
+    op.kind = TapeOp::Kind::input;
+    op.input = static_cast<int>(i);
+    slot_of_.emplace(inputs[i], static_cast<int>(ops_.size()));
+    ops_.push_back(op);
+  }
+  outputs_.reserve(outputs.size());
+  for (const ex& e : outputs) outputs_.push_back(compile(e));
+}
+
+int ExpressionTape::compile(const ex& e) {
+  if (auto it = slot_of_.find(e); it != slot_of_.end()) return it->second;
+  TapeOp op;
+  auto make_constant = [&](TapeOp& c) {
+    ex value = e.evalf();
+    if (!is_a<numeric>(value) || !ex_to<numeric>(value).is_real())
+      throw std::logic_error("ExpressionTape: cannot reduce a constant to a real number");
+    c.kind = TapeOp::Kind::constant;
+    c.args.clear();
+    c.exact = e;
+    c.value = ex_to<numeric>(value).to_double();
+  };
+  if (is_a<symbol>(e)) {
+    throw std::logic_error("ExpressionTape: expression contains an unbound symbol " +
+                           ex_to<symbol>(e).get_name());
+  } else if (is_a<add>(e) || is_a<mul>(e) || is_a<power>(e)) {
+    op.kind = is_a<add>(e) ? TapeOp::Kind::add : is_a<mul>(e) ? TapeOp::Kind::mul : TapeOp::Kind::pow;
+    std::size_t n = op.kind == TapeOp::Kind::pow ? 1 : e.nops();
+    bool all_constant = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      int a = compile(e.op(i));
+      op.args.push_back(a);
+      all_constant = all_constant && ops_[a].kind == TapeOp::Kind::constant;
+    }
+    if (op.kind == TapeOp::Kind::pow) {
+      ex exponent = e.op(1);
+      if (all_constant) {
+        make_constant(op);
+      } else if (!exponent.info(info_flags::integer)) {
+        throw std::logic_error("ExpressionTape: non-integer power of a variable expression");
+      } else {
+        op.exponent = ex_to<numeric>(exponent).to_long();
+      }
+    } else if (all_constant) {
+      make_constant(op);
+    }
+  } else {
+    make_constant(op);  // numbers, Pi, functions of constants
+  }
+  int slot = static_cast<int>(ops_.size());
+  ops_.push_back(std::move(op));
+  slot_of_.emplace(e, slot);
+  return slot;
+}
+
+namespace {
+double integer_power(double x, long n) {
+  if (n < 0) return 1.0 / integer_power(x, -n);
+  double r = 1;
+  while (n) {
+    if (n & 1) r *= x;
+    x *= x;
+    n >>= 1;
+  }
+  return r;
+}
+}  // namespace
+
+std::vector<double> ExpressionTape::evaluate(const std::vector<double>& input_values) const {
+  if (input_values.size() != inputs_.size()) throw std::invalid_argument("ExpressionTape: wrong input count");
+  std::vector<double> slot(ops_.size());
+  for (std::size_t i = 0; i < ops_.size(); ++i) {
+    const TapeOp& op = ops_[i];
+    switch (op.kind) {
+      case TapeOp::Kind::constant: slot[i] = op.value; break;
+      case TapeOp::Kind::input: slot[i] = input_values[op.input]; break;
+      case TapeOp::Kind::add: {
+        double s = 0;
+        for (int a : op.args) s += slot[a];
+        slot[i] = s;
+        break;
+      }
+      case TapeOp::Kind::mul: {
+        double p = 1;
+        for (int a : op.args) p *= slot[a];
+        slot[i] = p;
+        break;
+      }
+      case TapeOp::Kind::pow: slot[i] = integer_power(slot[op.args[0]], op.exponent); break;
+    }
+  }
+  std::vector<double> out;
+  out.reserve(outputs_.size());
+  for (int s : outputs_) out.push_back(slot[s]);
+  return out;
+}
+
+std::vector<ex> ExpressionTape::evaluate_exact(const std::vector<ex>& input_values) const {
+  if (input_values.size() != inputs_.size()) throw std::invalid_argument("ExpressionTape: wrong input count");
+  std::vector<ex> slot(ops_.size());
+  for (std::size_t i = 0; i < ops_.size(); ++i) {
+    const TapeOp& op = ops_[i];
+    switch (op.kind) {
+      case TapeOp::Kind::constant: slot[i] = op.exact; break;
+      case TapeOp::Kind::input: slot[i] = input_values[op.input]; break;
+      case TapeOp::Kind::add: {
+        exvector terms;
+        for (int a : op.args) terms.push_back(slot[a]);
+        slot[i] = add(terms);
+        break;
+      }
+      case TapeOp::Kind::mul: {
+        exvector factors;
+        for (int a : op.args) factors.push_back(slot[a]);
+        slot[i] = mul(factors);
+        break;
+      }
+      case TapeOp::Kind::pow: {
+        ex base = slot[op.args[0]];
+        if (op.exponent < 0 && base.is_zero()) throw std::domain_error("division by zero");
+        slot[i] = pow(base, op.exponent);
+        break;
+      }
+    }
+  }
+  std::vector<ex> out;
+  for (int s : outputs_) out.push_back(slot[s]);
+  return out;
+}
+
+}  // namespace recoverdyn

@@ -1,0 +1,46 @@
+// A straight-line program compiled from a set of shared expression DAGs: each distinct
+// subexpression becomes one slot, evaluated once. It serves numeric evaluation (doubles),
+// exact evaluation (GiNaC numbers, for identity testing at rational points) and code emission.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace recoverdyn {
+
+struct TapeOp {
+  enum class Kind { constant, input, add, mul, pow };
+  Kind kind = Kind::constant;
+  int input = -1;         // input index (Kind::input)
+  std::vector<int> args;  // operand slots (add, mul, pow: args[0])
+  long exponent = 0;      // integer exponent (pow)
+  GiNaC::ex exact;        // constant value (Kind::constant)
+  double value = 0;       // constant as double
+};
+
+class ExpressionTape {
+ public:
+  // inputs: the symbols the outputs may contain; any other symbol is an error.
+  ExpressionTape(const std::vector<GiNaC::symbol>& inputs, const std::vector<GiNaC::ex>& outputs);
+
+  std::size_t size() const { return ops_.size(); }
+  const std::vector<TapeOp>& ops() const { return ops_; }
+  const std::vector<int>& output_slots() const { return outputs_; }
+  const std::vector<GiNaC::symbol>& inputs() const { return inputs_; }
+
+  std::vector<double> evaluate(const std::vector<double>& input_values) const;
+  // Exact arithmetic; throws std::domain_error on a division by zero.
+  std::vector<GiNaC::ex> evaluate_exact(const std::vector<GiNaC::ex>& input_values) const;
+
+ private:
+  int compile(const GiNaC::ex& e);
+  std::vector<GiNaC::symbol> inputs_;
+  std::vector<TapeOp> ops_;
+  std::vector<int> outputs_;
+  std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> slot_of_;
+};
+
+}  // namespace recoverdyn

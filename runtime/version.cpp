@@ -1,0 +1,2 @@
+// placeholder until the runtime lands
+namespace recoverdyn::runtime { int version() { return 1; } }

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs recoverdyn's build and test dependencies from Debian packages (bookworm).
+# Safe to rerun: only missing packages are installed.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libginac-dev libcln-dev            # symbolic engine (generator only)
+  libeigen3-dev                      # runtime linear algebra
+  libfmt-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libboost-dev                       # Boost.Odeint integrators
+  gnuplot-nox                        # figures
+  libbenchmark-dev                   # bench/
+)
+if [[ "${RECOVERDYN_WITH_PEERS:-1}" == 1 ]]; then
+  packages+=(libmujoco-dev libdart-dev liborocos-kdl-dev liburdfdom-dev)
+fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "install-deps: installing ${missing[*]}" >&2
+  SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
