@@ -1,0 +1,55 @@
+// The runtime's view of one generated robot: plain function pointers to the emitted kernels
+// (which themselves are free functions with no virtual calls and no heap). generated/registry.cpp
+// (emitted by `recoverdyn generate --registry`) lists every robot committed in generated/.
+// All matrices are row-major; kernels use the description's default parameters.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace recoverdyn::runtime {
+
+enum class KernelStatus { ok = 0, singular = 1 };
+
+enum class BaseKind { fixed, floating, free_floating };
+
+struct KernelTable {
+  const char* name = nullptr;               // robot name (description's `robot`)
+  int dof = 0;                              // rows of H
+  const char* const* coordinate_names = nullptr;  // dof names (q1, q2, ... / x0, y0, theta0, ...)
+  bool planar = false;
+  BaseKind base = BaseKind::fixed;
+  int link_count = 0;                       // bodies after the base
+
+  // H(q) (dof x dof), bias b = C(q,qd) qd, gravity g(q) (nullptr when the robot has none).
+  void (*mass_matrix)(const double* q, double* H) = nullptr;
+  void (*bias)(const double* q, const double* qd, double* b) = nullptr;
+  void (*coriolis_matrix)(const double* q, const double* qd, double* C) = nullptr;
+  void (*gravity)(const double* q, double* g) = nullptr;
+  // tau = H qdd + b (+ g)
+  void (*inverse_dynamics)(const double* q, const double* qd, const double* qdd, double* tau) = nullptr;
+  // qdd = H^-1 (tau - b - g); singular when H is not positive definite numerically.
+  KernelStatus (*forward_dynamics)(const double* q, const double* qd, const double* tau, double* qdd) = nullptr;
+  double (*kinetic_energy)(const double* q, const double* qd) = nullptr;
+  double (*potential_energy)(const double* q) = nullptr;  // nullptr without gravity
+
+  // Free-floating only: base angular velocity (planar 1, spatial 3) and base-CM linear velocity
+  // (planar 2, spatial 3), both in the base frame, from momentum conservation.
+  void (*base_velocity)(const double* q, const double* qd, double* omega0, double* v0) = nullptr;
+  // Positions in the base frame (fixed base: the world frame) of every link-frame origin
+  // (link_count x 3, row-major) and of the end effector (3).
+  void (*link_origins)(const double* q, double* origins) = nullptr;
+  void (*end_effector)(const double* q, double* x) = nullptr;
+  void (*end_effector_jacobian)(const double* q, double* J) = nullptr;  // 3 x dof (base at rest)
+  // Free-floating only: CM of the base body relative to the system CM, base frame (3), so that
+  // inertial positions are r = R0 (p_base_frame + base_cm_offset).
+  void (*base_cm_from_system_cm)(const double* q, double* r) = nullptr;
+};
+
+// Every generated robot linked into this binary.
+const std::vector<const KernelTable*>& kernel_registry();
+// nullptr when no robot of that name is linked.
+const KernelTable* find_kernels(const std::string& name);
+
+}  // namespace recoverdyn::runtime

@@ -1,2 +1,0 @@
-// placeholder until the runtime lands
-namespace recoverdyn::runtime { int version() { return 1; } }
