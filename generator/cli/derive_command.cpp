@@ -33,9 +33,8 @@ class Presenter {
       if (c.trigonometric()) {
         inputs_.push_back(c.c);
         inputs_.push_back(c.s);
-      } else {
-        inputs_.push_back(c.q);
       }
+      inputs_.push_back(c.q);
       inputs_.push_back(c.qd);
     }
     for (const auto& s : d.parameter_symbols()) inputs_.push_back(s);

@@ -53,6 +53,7 @@ class Reader {
   ex value_of(const Parameter& p) const { return p.expr.subs(robot_.default_substitution()); }
 
   void read_base(const YAML::Node& node);
+  MotorDescription read_motor(const YAML::Node& node, const std::string& field, bool planar) const;
   void read_links(const YAML::Node& node);
   JointPlacement read_placement(const YAML::Node& node, const std::string& field, bool planar) const;
 };
@@ -249,6 +250,26 @@ void Reader::read_base(const YAML::Node& node) {
   }
 }
 
+MotorDescription Reader::read_motor(const YAML::Node& node, const std::string& field, bool planar) const {
+  if (planar) check_keys(node, field, {"n", "k", "b", "m", "I"});
+  else check_keys(node, field, {"n", "k", "b", "m", "I", "I_transverse"});
+  MotorDescription m;
+  auto positive = [&](const char* key, bool allow_zero) {
+    Parameter p = parameter(require(node, field, key), field + "." + key);
+    numeric v = GiNaC::ex_to<numeric>(GiNaC::evalf(value_of(p)));
+    if (v < 0 || (!allow_zero && v.is_zero()))
+      fail(node[key], field + "." + key, allow_zero ? "must not be negative" : "must be positive");
+    return p;
+  };
+  m.gear_ratio = positive("n", false);
+  m.stiffness = positive("k", false);
+  m.damping = positive("b", true);
+  m.rotor_mass = positive("m", true);
+  m.rotor_inertia = positive("I", false);
+  m.rotor_inertia_transverse = node["I_transverse"].IsDefined() ? positive("I_transverse", true) : constant(0);
+  return m;
+}
+
 void Reader::read_links(const YAML::Node& links) {
   bool planar = robot_.geometry == Geometry::planar;
   if (!links.IsDefined() || links.IsNull()) fail_line(0, "links", "missing required field 'links'");
@@ -266,9 +287,10 @@ void Reader::read_links(const YAML::Node& links) {
           fail(node[key], f + "." + key, std::string("3-D data in a planar description (planar links use l, r, m, I; '") + key + "' belongs to geometry: spatial)");
       if (node["I"].IsSequence())
         fail(node["I"], f + ".I", "3-D data in a planar description: I is the scalar inertia about the z axis");
-      check_keys(node, f, {"name", "joint", "l", "r", "m", "I", "actuated"});
+      check_keys(node, f, {"name", "joint", "l", "r", "m", "I", "actuated", "motor"});
     }
-    else check_keys(node, f, {"name", "joint", "mass", "com", "inertia", "actuated"});
+    else check_keys(node, f, {"name", "joint", "mass", "com", "inertia", "actuated", "motor"});
+    if (YAML::Node motor = node["motor"]; motor.IsDefined()) link.motor = read_motor(motor, f + ".motor", planar);
     link.name = node["name"].IsDefined() ? identifier(node["name"], f + ".name") : "link" + std::to_string(i + 1);
     // joint: "q1" or {name, type, xyz, rpy, axis}
     YAML::Node joint = node["joint"];
@@ -349,7 +371,7 @@ RobotDescription Reader::read(const std::string& text) {
     fail_line(e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
   }
   if (!root.IsDefined() || root.IsNull()) fail_line(0, "", "the file is empty");
-  check_keys(root, "", {"robot", "description", "geometry", "base", "mount", "links", "gravity", "end_effector"});
+  check_keys(root, "", {"robot", "description", "geometry", "base", "mount", "links", "gravity", "end_effector", "motor_model"});
   robot_.source_file = file_;
   robot_.name = identifier(require(root, "", "robot"), "robot");
   if (root["description"].IsDefined()) robot_.description = root["description"].as<std::string>();
@@ -366,6 +388,17 @@ RobotDescription Reader::read(const std::string& text) {
     robot_.mount = read_placement(root["mount"], "mount", false);
   }
   read_links(root["links"]);
+  for (std::size_t i = 1; i < robot_.links.size(); ++i)
+    if (robot_.links[i].motor.has_value() != robot_.links[0].motor.has_value())
+      fail_line(robot_.links[i].line, "links[" + std::to_string(i) + "].motor",
+                "either every joint has a motor (flexible joints) or none has");
+  if (YAML::Node mm = root["motor_model"]; mm.IsDefined()) {
+    std::string v = mm.as<std::string>();
+    if (v == "complete") robot_.motor_model = MotorModel::complete;
+    else if (v == "reduced") robot_.motor_model = MotorModel::reduced;
+    else fail(mm, "motor_model", "unknown motor model '" + v + "' (expected complete or reduced)");
+    if (!robot_.flexible()) fail(mm, "motor_model", "motor_model needs motors on the joints");
+  }
   robot_.tip = {constant(0), constant(0), constant(0)};
   if (planar) {
     const Parameter& l = robot_.links.back().inertial.com[0];

@@ -48,6 +48,23 @@ struct JointPlacement {
   std::array<GiNaC::ex, 3> axis;  // exact unit vector in the joint frame
 };
 
+// A joint driven through a harmonic drive (paper 2, Fig. 2): motor i is mounted on link i-1 on
+// the axis of joint i (assumption iii), its rotor CM on that axis (assumption ii); the gear
+// output angle theta_m is a coordinate, and the rotor spins at omega_{i-1} + n theta_m_dot z (eq. 2).
+struct MotorDescription {
+  Parameter gear_ratio;           // n
+  Parameter stiffness;            // k, torsion spring of the drive (eq. 16a)
+  Parameter damping;              // b, drive damping (eq. 16b)
+  Parameter rotor_mass;           // m_m
+  Parameter rotor_inertia;        // I_m about the rotor axis
+  Parameter rotor_inertia_transverse;  // about a transverse axis (spatial only; default 0)
+};
+
+enum class MotorModel {
+  complete,  // rotor kinetic energy includes the carrying link's motion (De Luca 1998)
+  reduced,   // rotor angular velocity n theta_m_dot z only (Spong 1987)
+};
+
 struct LinkDescription {
   std::string name;        // body name
   std::string joint_name;  // generalized coordinate name (q1, q2, ...)
@@ -55,6 +72,7 @@ struct LinkDescription {
   JointPlacement placement;
   InertialData inertial;
   bool actuated = true;
+  std::optional<MotorDescription> motor;  // flexible joint (paper 2)
   int line = 0;  // source line of the link entry, for messages
 };
 
@@ -75,7 +93,9 @@ struct RobotDescription {
   JointPlacement mount;  // base frame -> parent frame of joint 1
   Vector3P tip;          // end-effector point in the last link's frame (planar: l_N + r_N along x)
   std::vector<LinkDescription> links;
-  std::optional<Vector3P> gravity;  // world-frame gravity acceleration (fixed bases only)
+  std::optional<Vector3P> gravity;
+  MotorModel motor_model = MotorModel::complete;
+  bool flexible() const { return !links.empty() && links.front().motor.has_value(); }  // world-frame gravity acceleration (fixed bases only)
   // Design symbols: name -> (symbol, default value). Each declared once.
   std::map<std::string, GiNaC::symbol> symbols;
   std::map<std::string, GiNaC::ex> symbol_defaults;

@@ -9,8 +9,11 @@ GravityTerms gravity_terms(const KinematicModel& model, const RobotDescription& 
   GravityTerms out;
   out.potential_energy = 0;
   const auto& g = *robot.gravity;
-  for (std::size_t k = 1; k < model.bodies.size(); ++k) {
-    const BodyKinematics& b = model.bodies[k];
+  std::vector<const BodyKinematics*> bodies;
+  for (std::size_t k = 1; k < model.bodies.size(); ++k) bodies.push_back(&model.bodies[k]);
+  for (const auto& rotor : model.rotors) bodies.push_back(&rotor);
+  for (const BodyKinematics* body : bodies) {
+    const BodyKinematics& b = *body;
     ex dot = g[0].expr * b.com(0, 0) + g[1].expr * b.com(1, 0) + g[2].expr * b.com(2, 0);
     out.potential_energy += -b.mass * dot;
   }

@@ -13,7 +13,7 @@ matrix block(const matrix& m, unsigned r0, unsigned c0, unsigned rows, unsigned 
 
 MassMatrixBlocks mass_matrix_blocks(const KinematicModel& model, bool include_base) {
   const bool planar = model.geometry == Geometry::planar;
-  const unsigned n = static_cast<unsigned>(model.joints.size());
+  const unsigned n = static_cast<unsigned>(model.joints.size() + model.motors.size());
   MassMatrixBlocks out;
   if (include_base) {
     out.linear_dim = planar ? 2 : 3;
@@ -27,8 +27,12 @@ MassMatrixBlocks mass_matrix_blocks(const KinematicModel& model, bool include_ba
 
   exvector h(dim * dim, ex(0));
   const std::size_t first_body = include_base ? 0 : 1;
-  for (std::size_t k = first_body; k < model.bodies.size(); ++k) {
-    const BodyKinematics& b = model.bodies[k];
+  std::vector<const BodyKinematics*> bodies;
+  for (std::size_t k = first_body; k < model.bodies.size(); ++k) bodies.push_back(&model.bodies[k]);
+  for (const auto& rotor : model.rotors) bodies.push_back(&rotor);
+  for (std::size_t index = 0; index < bodies.size(); ++index) {
+    const BodyKinematics& b = *bodies[index];
+    const bool is_base = include_base && index == 0;
     if (b.mass.is_zero() && b.inertia.is_zero_matrix()) continue;
     // Full Jacobians (3 x dim): v = v0 + w0 x com + Jv qdot, w = w0 + Jw qdot.
     matrix jv(3, dim), jw(3, dim);
@@ -38,14 +42,15 @@ MassMatrixBlocks mass_matrix_blocks(const KinematicModel& model, bool include_ba
       if (planar) {
         jv(0, 2) = minus_skew(0, 2);  // w0 x com, w0 along z
         jv(1, 2) = minus_skew(1, 2);
-        jw(2, 2) = 1;
+        if (!b.ignores_base_rotation) jw(2, 2) = 1;
       } else {
         for (unsigned r = 0; r < 3; ++r)
           for (unsigned c = 0; c < 3; ++c) jv(r, 3 + c) = minus_skew(r, c);
-        for (unsigned r = 0; r < 3; ++r) jw(r, 3 + r) = 1;
+        if (!b.ignores_base_rotation)
+          for (unsigned r = 0; r < 3; ++r) jw(r, 3 + r) = 1;
       }
     }
-    if (k > 0) {
+    if (!is_base) {
       for (unsigned r = 0; r < 3; ++r)
         for (unsigned j = 0; j < n; ++j) {
           jv(r, nb + j) = b.linear_jacobian(r, j);

@@ -15,9 +15,8 @@ DynamicsEvaluator::DynamicsEvaluator(const SymbolicDynamics& dynamics, const std
     if (c.trigonometric()) {
       inputs_.push_back(c.c);
       inputs_.push_back(c.s);
-    } else {
-      inputs_.push_back(c.q);
     }
+    inputs_.push_back(c.q);  // revolute q appears itself only in elastic potentials
     inputs_.push_back(c.qd);
   }
   for (const auto& name : dynamics.robot->symbol_order) {
@@ -36,6 +35,10 @@ DynamicsEvaluator::DynamicsEvaluator(const SymbolicDynamics& dynamics, const std
   for (unsigned i = 0; i < 3; ++i) outputs.push_back(dynamics.end_effector(i, 0));
   if (dynamics.gravity)
     for (unsigned i = 0; i < n_; ++i) outputs.push_back((*dynamics.gravity)(i, 0));
+  if (dynamics.spring_force) {
+    for (unsigned i = 0; i < n_; ++i) outputs.push_back((*dynamics.spring_force)(i, 0));
+    for (unsigned i = 0; i < n_; ++i) outputs.push_back((*dynamics.damping_force)(i, 0));
+  }
   if (dynamics.free_floating) {
     const auto& ff = *dynamics.free_floating;
     n_base_angular_ = ff.base_angular_map.rows();
@@ -64,9 +67,8 @@ NumericDynamics DynamicsEvaluator::evaluate(const std::vector<double>& q, const 
     if (c.trigonometric()) {
       in.push_back(std::cos(q[i]));
       in.push_back(std::sin(q[i]));
-    } else {
-      in.push_back(q[i]);
     }
+    in.push_back(q[i]);
     in.push_back(qd[i]);
   }
   in.insert(in.end(), parameter_values_.begin(), parameter_values_.end());
@@ -84,6 +86,12 @@ NumericDynamics DynamicsEvaluator::evaluate(const std::vector<double>& q, const 
   k += 3;
   if (dynamics_.gravity) {
     r.gravity = std::vector<double>(out.begin() + k, out.begin() + k + n_);
+    k += n_;
+  }
+  if (dynamics_.spring_force) {
+    r.spring_force = std::vector<double>(out.begin() + k, out.begin() + k + n_);
+    k += n_;
+    r.damping_force = std::vector<double>(out.begin() + k, out.begin() + k + n_);
     k += n_;
   }
   if (dynamics_.free_floating) {

@@ -23,6 +23,8 @@ struct NumericDynamics {
   std::optional<std::vector<double>> base_angular_velocity;  // free-floating (base frame)
   std::optional<std::vector<double>> base_linear_velocity;   // free-floating (base frame)
   std::vector<double> end_effector;                          // base frame (fixed: world)
+  std::optional<std::vector<double>> spring_force;   // flexible joints: dV_el/dTheta (eq. 16a)
+  std::optional<std::vector<double>> damping_force;  // flexible joints: dD/dTheta_dot (eq. 16b)
 };
 
 class DynamicsEvaluator {

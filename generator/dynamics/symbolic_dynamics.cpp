@@ -23,6 +23,36 @@ bool base_actuated(const RobotDescription& robot, const std::string& name) {
   auto it = robot.base.actuated.find(name);
   return it != robot.base.actuated.end() && it->second;
 }
+// Paper 2 eqs. (16a), (16b), (19c): V_el = 1/2 (theta_m - q)^T K (theta_m - q),
+// D = 1/2 (theta_m_dot - q_dot)^T B (theta_m_dot - q_dot), generalized force n tau on the motors.
+void add_joint_flexibility(SymbolicDynamics& d, const RobotDescription& robot) {
+  const std::size_t total = d.coordinates.size();
+  const std::size_t n_links = robot.links.size();
+  const std::size_t first_joint = total - 2 * n_links;  // after any base coordinates
+  d.elastic_potential = 0;
+  d.dissipation = 0;
+  matrix spring(static_cast<unsigned>(total), 1), damping(static_cast<unsigned>(total), 1);
+  matrix input(static_cast<unsigned>(total), static_cast<unsigned>(n_links));
+  for (std::size_t k = 0; k < n_links; ++k) {
+    const MotorDescription& m = *robot.links[k].motor;
+    const Coordinate& q = d.coordinates[first_joint + k];
+    const Coordinate& theta = d.coordinates[first_joint + n_links + k];
+    ex deflection = theta.q - q.q, rate = theta.qd - q.qd;
+    d.elastic_potential += m.stiffness.expr * deflection * deflection / 2;
+    d.dissipation += m.damping.expr * rate * rate / 2;
+    unsigned link_row = static_cast<unsigned>(first_joint + k), motor_row = static_cast<unsigned>(first_joint + n_links + k);
+    spring(link_row, 0) = -m.stiffness.expr * deflection;
+    spring(motor_row, 0) = m.stiffness.expr * deflection;
+    damping(link_row, 0) = -m.damping.expr * rate;
+    damping(motor_row, 0) = m.damping.expr * rate;
+    input(motor_row, static_cast<unsigned>(k)) = m.gear_ratio.expr;
+  }
+  d.spring_force = spring;
+  d.damping_force = damping;
+  d.motor_input = input;
+  d.potential_energy += d.elastic_potential;
+}
+
 }  // namespace
 
 std::vector<symbol> SymbolicDynamics::parameter_symbols() const {
@@ -37,19 +67,20 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
   d.kinematics = build_kinematics(robot);
   const KinematicModel& kin = d.kinematics;
   const bool planar = robot.geometry == Geometry::planar;
-  const unsigned n = static_cast<unsigned>(kin.joints.size());
+  const std::vector<Coordinate> chain = kin.coordinates();  // joints, then motors
+  const unsigned n = static_cast<unsigned>(chain.size());
   d.end_effector = kin.end_effector;
 
   switch (robot.base.mode) {
     case BaseMode::fixed: {
-      d.coordinates = kin.joints;
+      d.coordinates = chain;
       d.full_blocks = mass_matrix_blocks(kin, false);
       d.inertia = d.full_blocks.full;
       d.velocity = velocity_terms(d.inertia, d.coordinates);
       break;
     }
     case BaseMode::free_floating: {
-      d.coordinates = kin.joints;
+      d.coordinates = chain;
       d.full_blocks = mass_matrix_blocks(kin, true);
       d.free_floating = reduce_free_floating(d.full_blocks, kin.total_mass);
       d.inertia = d.free_floating->reduced_inertia;
@@ -75,7 +106,7 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
         matrix Hw = m_(T.transpose().mul(d.full_blocks.full).mul(T));
         d.inertia = Hw;
         d.coordinates = base;
-        d.coordinates.insert(d.coordinates.end(), kin.joints.begin(), kin.joints.end());
+        d.coordinates.insert(d.coordinates.end(), chain.begin(), chain.end());
         d.velocity = velocity_terms(d.inertia, d.coordinates);
       } else {
         // Base twist in the base frame as quasi-velocities: H does not depend on the base pose,
@@ -93,7 +124,7 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
         d.quasi_velocity_base = true;
         d.inertia = d.full_blocks.full;
         d.coordinates = base;
-        d.coordinates.insert(d.coordinates.end(), kin.joints.begin(), kin.joints.end());
+        d.coordinates.insert(d.coordinates.end(), chain.begin(), chain.end());
         d.velocity = velocity_terms(d.inertia, d.coordinates);
         const unsigned dim = 6 + n;
         matrix nu(dim, 1);
@@ -122,10 +153,11 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
     }
   }
   d.kinetic_energy = quadratic_form(d.inertia, d.coordinates);
+  if (robot.flexible()) add_joint_flexibility(d, robot);
   if (robot.gravity) {
     GravityTerms g = gravity_terms(kin, robot, d.coordinates);
     d.gravity = g.generalized_gravity;
-    d.potential_energy = g.potential_energy;
+    d.potential_energy += g.potential_energy;
   }
   return d;
 }

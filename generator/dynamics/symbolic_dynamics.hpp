@@ -26,7 +26,14 @@ struct SymbolicDynamics {
   VelocityTerms velocity;               // Christoffel symbols, C, C qd (with the Euler-Poincare
                                         // terms of a quasi-velocity base folded into C)
   std::optional<GiNaC::matrix> gravity;      // g(q) = dV/dq for fixed bases in a gravity field
-  GiNaC::ex potential_energy = 0;
+  GiNaC::ex potential_energy = 0;            // gravity + elastic
+  // Flexible joints (paper 2): coordinates are [base..., q, theta_m]; the equations of motion are
+  // H Theta_dd + C Theta_d + spring_force + damping_force = motor_input tau (eqs. 19b, 21b, 23).
+  GiNaC::ex elastic_potential = 0;            // eq. (16a)
+  GiNaC::ex dissipation = 0;                  // Rayleigh function, eq. (16b)
+  std::optional<GiNaC::matrix> spring_force;  // dV_el/dTheta
+  std::optional<GiNaC::matrix> damping_force; // dD/dTheta_dot
+  std::optional<GiNaC::matrix> motor_input;   // generalized forces per motor torque: [0; n] (eq. 19c)
   std::optional<FreeFloatingReduction> free_floating;  // free-floating bases
   MassMatrixBlocks full_blocks;                         // with base twist (moving bases)
   GiNaC::matrix end_effector;                           // position, base frame (fixed: world)

@@ -81,15 +81,27 @@ matrix rpy_rotation(const ex& roll, const ex& pitch, const ex& yaw) {
   return rz.mul(ry).mul(rx);
 }
 
+std::vector<Coordinate> KinematicModel::coordinates() const {
+  std::vector<Coordinate> all = joints;
+  all.insert(all.end(), motors.begin(), motors.end());
+  return all;
+}
+
 KinematicModel build_kinematics(const RobotDescription& robot) {
   KinematicModel m;
   m.geometry = robot.geometry;
   m.base_mode = robot.base.mode;
-  const std::size_t n = robot.links.size();
+  const std::size_t n_joints = robot.links.size();
   for (const auto& link : robot.links) {
     CoordinateKind kind = link.joint_type == JointType::revolute ? CoordinateKind::revolute : CoordinateKind::prismatic;
-    m.joints.push_back(make_coordinate(link.joint_name, kind, false, link.actuated));
+    // A flexible joint's link coordinate is driven through the spring only; its motor is actuated.
+    m.joints.push_back(make_coordinate(link.joint_name, kind, false, link.actuated && !link.motor));
   }
+  if (robot.flexible())
+    for (std::size_t k = 0; k < n_joints; ++k)
+      m.motors.push_back(make_coordinate("theta_m" + std::to_string(k + 1), CoordinateKind::motor, false,
+                                         robot.links[k].actuated));
+  const std::size_t n = n_joints + m.motors.size();  // Jacobian columns
 
   BodyKinematics base;
   base.name = "base";
@@ -106,7 +118,7 @@ KinematicModel build_kinematics(const RobotDescription& robot) {
   // Parent frame of joint 1 = mount frame.
   matrix parent_rotation = rpy_rotation(robot.mount.rpy[0].expr, robot.mount.rpy[1].expr, robot.mount.rpy[2].expr);
   matrix parent_origin = vec(robot.mount.xyz);
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < n_joints; ++k) {
     const LinkDescription& link = robot.links[k];
     const Coordinate& q = m.joints[k];
     const JointPlacement& pl = link.placement;
@@ -114,6 +126,41 @@ KinematicModel build_kinematics(const RobotDescription& robot) {
     matrix joint_origin = parent_origin.add(parent_rotation.mul(vec(pl.xyz)));
     matrix local_axis = column(pl.axis[0], pl.axis[1], pl.axis[2]);
     matrix axis = joint_rotation.mul(local_axis);
+    if (link.motor) {
+      // Rotor k: on the parent body, on joint k's axis at the joint (paper 2 assumptions ii, iii).
+      const MotorDescription& motor = *link.motor;
+      BodyKinematics rotor;
+      rotor.name = "rotor" + std::to_string(k + 1);
+      rotor.mass = motor.rotor_mass.expr;
+      rotor.rotation = joint_rotation;
+      rotor.origin = joint_origin;
+      rotor.com = joint_origin;
+      // Axisymmetric rotor: I = It 1 + (Im - It) a a^T with a the joint axis (base frame).
+      const ex& im = motor.rotor_inertia.expr;
+      const ex& it = motor.rotor_inertia_transverse.expr;
+      if (robot.geometry == Geometry::planar) {
+        rotor.inertia = matrix{{0, 0, 0}, {0, 0, 0}, {0, 0, im}};
+      } else {
+        rotor.inertia = mat(ex_to<matrix>(unit_matrix(3)).mul_scalar(it).add(axis.mul(axis.transpose()).mul_scalar(im - it)));
+      }
+      rotor.ignores_base_rotation = robot.motor_model == MotorModel::reduced;
+      rotor.linear_jacobian = matrix(3, n);
+      rotor.angular_jacobian = matrix(3, n);
+      for (std::size_t j = 0; j < k; ++j) {
+        matrix v = m.joints[j].kind == CoordinateKind::revolute
+                       ? cross(m.joint_axes[j], mat(rotor.com.sub(m.joint_origins[j])))
+                       : m.joint_axes[j];
+        for (int r = 0; r < 3; ++r) {
+          rotor.linear_jacobian(r, j) = v(r, 0);
+          if (robot.motor_model == MotorModel::complete && m.joints[j].kind == CoordinateKind::revolute)
+            rotor.angular_jacobian(r, j) = m.joint_axes[j](r, 0);
+        }
+      }
+      // spin: n_k theta_m_k_dot about the joint axis (eq. 2)
+      for (int r = 0; r < 3; ++r) rotor.angular_jacobian(r, n_joints + k) = motor.gear_ratio.expr * axis(r, 0);
+      m.total_mass += rotor.mass;
+      m.rotors.push_back(rotor);
+    }
     BodyKinematics body;
     body.name = link.name;
     body.mass = link.inertial.mass.expr;
@@ -146,7 +193,7 @@ KinematicModel build_kinematics(const RobotDescription& robot) {
   auto jacobians = [&](const matrix& point, matrix& jv, matrix& jw, std::size_t last) {
     jv = matrix(3, n);
     jw = matrix(3, n);
-    for (std::size_t j = 0; j <= last && j < n; ++j) {
+    for (std::size_t j = 0; j <= last && j < n_joints; ++j) {
       matrix v = m.joints[j].kind == CoordinateKind::revolute
                      ? cross(m.joint_axes[j], mat(point.sub(m.joint_origins[j])))
                      : m.joint_axes[j];
@@ -156,10 +203,10 @@ KinematicModel build_kinematics(const RobotDescription& robot) {
       }
     }
   };
-  for (std::size_t k = 1; k <= n; ++k)
+  for (std::size_t k = 1; k <= n_joints; ++k)
     jacobians(m.bodies[k].com, m.bodies[k].linear_jacobian, m.bodies[k].angular_jacobian, k - 1);
   matrix unused;
-  jacobians(m.end_effector, m.end_effector_jacobian, unused, n - 1);
+  jacobians(m.end_effector, m.end_effector_jacobian, unused, n_joints - 1);
   return m;
 }
 

@@ -21,20 +21,26 @@ struct BodyKinematics {
   GiNaC::matrix origin{3, 1};            // body-frame origin, base frame
   GiNaC::matrix com{3, 1};               // CM, base frame
   GiNaC::matrix inertia{3, 3};           // about the CM, base-frame axes
-  GiNaC::matrix linear_jacobian{3, 1};   // 3 x N: CM velocity per joint rate
-  GiNaC::matrix angular_jacobian{3, 1};  // 3 x N: angular velocity per joint rate
+  GiNaC::matrix linear_jacobian{3, 1};   // 3 x n: CM velocity per coordinate rate
+  GiNaC::matrix angular_jacobian{3, 1};  // 3 x n: angular velocity per coordinate rate
+  bool ignores_base_rotation = false;    // reduced-model rotors: spin n theta_m_dot only
 };
 
 struct KinematicModel {
   Geometry geometry = Geometry::spatial;
   BaseMode base_mode = BaseMode::fixed;
   std::vector<Coordinate> joints;      // joint coordinates q1..qN
+  std::vector<Coordinate> motors;      // flexible joints: gear-output angles theta_m1..theta_mN
   std::vector<BodyKinematics> bodies;  // [0] = base, [k] = link k
+  std::vector<BodyKinematics> rotors;  // flexible joints: rotor k drives joint k, sits on link k-1
   std::vector<GiNaC::matrix> joint_axes;     // unit axis of joint k, base frame
   std::vector<GiNaC::matrix> joint_origins;  // a point on joint k's axis, base frame
   GiNaC::matrix end_effector{3, 1};          // tip of the last link, base frame
   GiNaC::matrix end_effector_jacobian{3, 1}; // 3 x N linear Jacobian of the tip (base at rest)
-  GiNaC::ex total_mass;
+  GiNaC::ex total_mass;                      // base + links + rotors
+
+  // Non-base coordinates in Jacobian column order: joints, then motors (paper 2 eq. 11a).
+  std::vector<Coordinate> coordinates() const;
 };
 
 KinematicModel build_kinematics(const RobotDescription& robot);

@@ -10,6 +10,7 @@ std::string tex_name(const std::string& name) {
   std::size_t d = name.find_first_of("0123456789");
   std::string stem = d == std::string::npos ? name : name.substr(0, d);
   std::string sub = d == std::string::npos ? "" : name.substr(d);
+  if (stem == "theta_m") return "\\theta_{m" + sub + "}";
   static const char* greek[] = {"theta", "phi", "psi", "alpha", "beta", "gamma"};
   for (const char* g : greek)
     if (stem == g) stem = std::string("\\") + g;
@@ -19,6 +20,7 @@ std::string short_suffix(const std::string& name) {
   // c1/s1 for q1, c0/s0 for theta0, else c_name
   std::size_t d = name.find_first_of("0123456789");
   if (d != std::string::npos && (name.substr(0, d) == "q" || name.substr(0, d) == "theta")) return name.substr(d);
+  if (d != std::string::npos && name.substr(0, d) == "theta_m") return "m" + name.substr(d);
   return "_" + name;
 }
 }  // namespace
@@ -46,7 +48,7 @@ CoordinateDifferentiator::CoordinateDifferentiator(const Coordinate& coordinate)
     : coordinate_(coordinate), by_c_(coordinate.c), by_s_(coordinate.s), by_q_(coordinate.q) {}
 
 GiNaC::ex CoordinateDifferentiator::operator()(const GiNaC::ex& e) {
-  if (coordinate_.trigonometric()) return -coordinate_.s * by_c_(e) + coordinate_.c * by_s_(e);
+  if (coordinate_.trigonometric()) return -coordinate_.s * by_c_(e) + coordinate_.c * by_s_(e) + by_q_(e);
   return by_q_(e);
 }
 

@@ -17,6 +17,8 @@ enum class CoordinateKind {
   prismatic,     // joint displacement: appears as q
   base_linear,   // floating base translation (never appears: T is invariant)
   base_angular,  // floating base rotation; planar theta0 appears through c, s
+  motor,         // gear-output angle theta_m of a flexible joint (paper 2): appears as q, in the
+                 // elastic potential only (the rotor is axisymmetric)
 };
 
 struct Coordinate {
@@ -34,8 +36,8 @@ struct Coordinate {
 
 Coordinate make_coordinate(const std::string& name, CoordinateKind kind, bool is_base, bool actuated);
 
-// d/dq of an expression in which q enters through (c, s) or directly:
-// d/dq = -s d/dc + c d/ds for a trigonometric coordinate. Reuse one object for many
+// d/dq of an expression in which q enters through (c, s) and/or directly (elastic potentials
+// contain q itself): d/dq = -s d/dc + c d/ds + d/dq|explicit for a trigonometric coordinate. Reuse one object for many
 // expressions that share subexpressions: its memo spans all of them.
 class CoordinateDifferentiator {
  public:

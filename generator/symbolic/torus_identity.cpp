@@ -23,9 +23,8 @@ TorusIdentityResult torus_identity_test(const std::vector<ex>& expressions,
     if (c.trigonometric()) {
       inputs.push_back(c.c);
       inputs.push_back(c.s);
-    } else {
-      inputs.push_back(c.q);
     }
+    inputs.push_back(c.q);  // q, cos q, sin q are algebraically independent but for c^2+s^2=1
     inputs.push_back(c.qd);
   }
   for (const auto& s : symbols_to_sample) inputs.push_back(s);
@@ -46,9 +45,8 @@ TorusIdentityResult torus_identity_test(const std::vector<ex>& expressions,
         numeric d = 1 + t * t;
         values.push_back((1 - t * t) / d);
         values.push_back(2 * t / d);
-      } else {
-        values.push_back(random_rational());
       }
+      values.push_back(random_rational());
       values.push_back(random_rational());
     }
     for (std::size_t i = 0; i < symbols_to_sample.size(); ++i) values.push_back(abs(random_rational()) + 1);
