@@ -45,6 +45,15 @@ struct KernelTable {
   // Free-floating only: CM of the base body relative to the system CM, base frame (3), so that
   // inertial positions are r = R0 (p_base_frame + base_cm_offset).
   void (*base_cm_from_system_cm)(const double* q, double* r) = nullptr;
+
+  // Added by the runtime (issue 5). Free-floating only: the full floating-base mass matrix before
+  // the base is eliminated, base twist first (planar vx, vy, w; spatial v(3), w(3); base-CM
+  // velocity and base angular velocity in the base frame), then the joints; size
+  // (base_twist_dim + dof)^2, row-major. Its base rows times (v0, w0, qd) are the system's linear
+  // and angular momentum (about the base CM, base axes): the simulator's momentum monitor uses it
+  // as a check that is independent of base_velocity. nullptr: that monitor is not reported.
+  int base_twist_dim = 0;
+  void (*full_mass_matrix)(const double* q, double* H) = nullptr;
 };
 
 // Every generated robot linked into this binary.

@@ -1,0 +1,66 @@
+#include "runtime/integration/integrator.hpp"
+
+#include <boost/numeric/odeint.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace recoverdyn::runtime {
+
+namespace odeint = boost::numeric::odeint;
+
+std::string to_string(IntegratorMethod method) {
+  switch (method) {
+    case IntegratorMethod::dormand_prince_5_4: return "dopri5";
+    case IntegratorMethod::rk4_fixed: return "rk4";
+  }
+  return "?";
+}
+
+std::vector<double> sample_times(double t0, double t_end, double period) {
+  if (!(period > 0)) throw std::invalid_argument("sample period must be positive");
+  std::vector<double> times;
+  for (long k = 0;; ++k) {
+    double t = t0 + static_cast<double>(k) * period;  // no accumulated round-off
+    if (t > t_end - 1e-9 * period) break;
+    times.push_back(t);
+  }
+  times.push_back(t_end);
+  return times;
+}
+
+std::size_t integrate_sampled(const OdeRhs& rhs, OdeState& x, const std::vector<double>& times,
+                              const IntegratorSettings& settings, const OdeObserver& observe) {
+  if (times.empty()) return 0;
+  std::size_t evaluations = 0;
+  auto system = [&](const OdeState& state, OdeState& dxdt, double t) {
+    ++evaluations;
+    rhs(state, dxdt, t);
+  };
+  auto observer = [&](const OdeState& state, double t) { observe(state, t); };
+  if (times.size() == 1) {
+    observe(x, times.front());
+    return 0;
+  }
+  switch (settings.method) {
+    case IntegratorMethod::dormand_prince_5_4: {
+      using Stepper = odeint::runge_kutta_dopri5<OdeState>;
+      if (settings.max_step > 0) {
+        auto dense = odeint::make_dense_output(settings.abs_tol, settings.rel_tol, settings.max_step, Stepper());
+        odeint::integrate_times(dense, system, x, times.begin(), times.end(), settings.initial_step, observer);
+      } else {
+        auto dense = odeint::make_dense_output(settings.abs_tol, settings.rel_tol, Stepper());
+        odeint::integrate_times(dense, system, x, times.begin(), times.end(), settings.initial_step, observer);
+      }
+      break;
+    }
+    case IntegratorMethod::rk4_fixed: {
+      odeint::runge_kutta4<OdeState> stepper;
+      odeint::integrate_times(stepper, system, x, times.begin(), times.end(), settings.fixed_step, observer);
+      break;
+    }
+  }
+  return evaluations;
+}
+
+}  // namespace recoverdyn::runtime

@@ -1,0 +1,124 @@
+#include "runtime/model/robot_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace recoverdyn::runtime {
+
+RobotModel::RobotModel(const KernelTable& table) : table_(&table) {
+  name_ = table.name ? table.name : "<unnamed>";
+  auto need = [&](bool present, const char* kernel) {
+    if (!present) throw std::invalid_argument("robot '" + name_ + "': kernel table lacks " + kernel);
+  };
+  need(table.dof > 0, "a positive dof");
+  need(table.coordinate_names != nullptr, "coordinate_names");
+  need(table.mass_matrix != nullptr, "mass_matrix");
+  need(table.bias != nullptr, "bias");
+  need(table.end_effector != nullptr, "end_effector");
+  if (table.base == BaseKind::free_floating) {
+    need(table.base_velocity != nullptr, "base_velocity (free-floating base)");
+    need(table.base_cm_from_system_cm != nullptr, "base_cm_from_system_cm (free-floating base)");
+  }
+  for (int i = 0; i < table.dof; ++i) names_.emplace_back(table.coordinate_names[i]);
+}
+
+int RobotModel::index_of(const std::string& coordinate) const {
+  for (std::size_t i = 0; i < names_.size(); ++i)
+    if (names_[i] == coordinate) return static_cast<int>(i);
+  return -1;
+}
+
+Matrix RobotModel::mass_matrix(const Vector& q) const {
+  Matrix H(dof(), dof());
+  table_->mass_matrix(q.data(), H.data());
+  return H;
+}
+
+Vector RobotModel::bias(const Vector& q, const Vector& qd) const {
+  Vector b(dof());
+  table_->bias(q.data(), qd.data(), b.data());
+  return b;
+}
+
+Vector RobotModel::gravity(const Vector& q) const {
+  Vector g = Vector::Zero(dof());
+  if (table_->gravity) table_->gravity(q.data(), g.data());
+  return g;
+}
+
+std::optional<Vector> RobotModel::forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const {
+  Vector qdd(dof());
+  if (table_->forward_dynamics) {
+    if (table_->forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data()) != KernelStatus::ok) return std::nullopt;
+    return qdd;
+  }
+  // H is symmetric positive definite for any physical configuration: Cholesky (LLT) both
+  // solves and detects the loss of definiteness.
+  Eigen::LLT<Matrix> llt(mass_matrix(q));
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  qdd = llt.solve(tau - bias(q, qd) - gravity(q));
+  return qdd;
+}
+
+double RobotModel::kinetic_energy(const Vector& q, const Vector& qd) const {
+  if (table_->kinetic_energy) return table_->kinetic_energy(q.data(), qd.data());
+  return 0.5 * qd.dot(mass_matrix(q) * qd);
+}
+
+double RobotModel::potential_energy(const Vector& q) const {
+  return table_->potential_energy ? table_->potential_energy(q.data()) : 0.0;
+}
+
+BaseVelocity RobotModel::base_velocity(const Vector& q, const Vector& qd) const {
+  BaseVelocity v;
+  if (!free_floating()) return v;
+  double w[3] = {0, 0, 0}, lin[3] = {0, 0, 0};
+  table_->base_velocity(q.data(), qd.data(), w, lin);
+  v.angular = Eigen::Vector3d(w[0], planar() ? 0.0 : w[1], planar() ? 0.0 : w[2]);
+  v.linear = Eigen::Vector3d(lin[0], lin[1], planar() ? 0.0 : lin[2]);
+  return v;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> RobotModel::link_origins(const Vector& q) const {
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> p =
+      Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(link_count(), 3);
+  if (table_->link_origins && link_count() > 0) table_->link_origins(q.data(), p.data());
+  return p;
+}
+
+Eigen::Vector3d RobotModel::end_effector(const Vector& q) const {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  table_->end_effector(q.data(), x.data());
+  return x;
+}
+
+Eigen::Vector3d RobotModel::base_cm_from_system_cm(const Vector& q) const {
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  if (free_floating()) table_->base_cm_from_system_cm(q.data(), r.data());
+  return r;
+}
+
+RobotModel::Momentum RobotModel::momentum(const Vector& q, const Vector& qd) const {
+  Momentum m;
+  if (!has_momentum()) return m;
+  const int nb = table_->base_twist_dim, n = dof() + nb;
+  Matrix H(n, n);
+  table_->full_mass_matrix(q.data(), H.data());
+  BaseVelocity v = base_velocity(q, qd);
+  Vector x(n);
+  if (planar()) {
+    x << v.linear[0], v.linear[1], v.angular[0], qd;
+  } else {
+    x << v.linear, v.angular, qd;
+  }
+  Vector p = H.topRows(nb) * x;
+  const int angular_rows = planar() ? 1 : 3, linear_rows = planar() ? 2 : 3;
+  for (int r = 0; r < linear_rows; ++r) m.linear[r] = p[r];
+  if (planar()) m.angular[2] = p[2];
+  else m.angular = p.segment<3>(3);
+  for (int k = 0; k < n; ++k)
+    m.scale = std::max(m.scale, (H.block(linear_rows, k, angular_rows, 1) * x[k]).norm());
+  return m;
+}
+
+}  // namespace recoverdyn::runtime

@@ -1,0 +1,76 @@
+// Eigen view of one generated robot (a KernelTable): the quantities the simulator and the
+// controllers need, with the table's optional kernels filled in from the mandatory ones
+// (forward dynamics from H and b, kinetic energy from H) so hand-written and generated tables
+// behave the same.
+#pragma once
+
+#include "runtime/model/kernel_table.hpp"
+
+#include <Eigen/Dense>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace recoverdyn::runtime {
+
+using Vector = Eigen::VectorXd;
+using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct BaseVelocity {
+  Eigen::Vector3d angular = Eigen::Vector3d::Zero();  // base frame; planar: only [0] is used (about z)
+  Eigen::Vector3d linear = Eigen::Vector3d::Zero();   // base-CM velocity, base frame (planar: x, y)
+};
+
+class RobotModel {
+ public:
+  // Throws std::invalid_argument when a kernel the runtime cannot do without is missing.
+  explicit RobotModel(const KernelTable& table);
+
+  const KernelTable& table() const { return *table_; }
+  const std::string& name() const { return name_; }
+  int dof() const { return table_->dof; }
+  bool planar() const { return table_->planar; }
+  BaseKind base() const { return table_->base; }
+  bool free_floating() const { return table_->base == BaseKind::free_floating; }
+  int link_count() const { return table_->link_count; }
+  const std::vector<std::string>& coordinate_names() const { return names_; }
+  // Index of a coordinate by name, -1 if none.
+  int index_of(const std::string& coordinate) const;
+  // Spatial dimension of positions: 2 planar, 3 spatial.
+  int position_dim() const { return planar() ? 2 : 3; }
+
+  Matrix mass_matrix(const Vector& q) const;
+  Vector bias(const Vector& q, const Vector& qd) const;           // C(q, qd) qd
+  Vector gravity(const Vector& q) const;                          // zero without gravity
+  bool has_gravity() const { return table_->gravity != nullptr; }
+  // qdd = H^-1 (tau - b - g); nullopt when H is singular (not numerically positive definite).
+  std::optional<Vector> forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const;
+  double kinetic_energy(const Vector& q, const Vector& qd) const;
+  double potential_energy(const Vector& q) const;                 // 0 without gravity
+
+  // Free-floating: base twist from momentum conservation (zero momentum).
+  BaseVelocity base_velocity(const Vector& q, const Vector& qd) const;
+  // Base-frame positions (fixed base: world) of the link-frame origins (link_count x 3).
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> link_origins(const Vector& q) const;
+  Eigen::Vector3d end_effector(const Vector& q) const;
+  // Free-floating: base CM relative to the system CM, base frame.
+  Eigen::Vector3d base_cm_from_system_cm(const Vector& q) const;
+
+  // Free-floating with a full_mass_matrix kernel: the base rows of H_full (v0, w0, qd), i.e. the
+  // system's linear momentum and its angular momentum about the base CM, in base axes.
+  bool has_momentum() const { return free_floating() && table_->full_mass_matrix && table_->base_twist_dim > 0; }
+  struct Momentum {
+    Eigen::Vector3d linear = Eigen::Vector3d::Zero();
+    Eigen::Vector3d angular = Eigen::Vector3d::Zero();  // planar: [2] (about z)
+    double scale = 0;  // largest single contribution |H_ang,k x_k| (a body-momentum scale)
+  };
+  Momentum momentum(const Vector& q, const Vector& qd) const;
+
+ private:
+  const KernelTable* table_;
+  std::string name_;
+  std::vector<std::string> names_;
+};
+
+}  // namespace recoverdyn::runtime

@@ -1,0 +1,62 @@
+// Simulation scenarios (docs/scenario_format.md): a YAML file naming the robot description, the
+// failed joints, the controller and its gains, set points, the initial state (radians, or
+// degrees with an explicit _deg suffix), the duration, the integrator and its tolerances and
+// the output period. Errors carry file, line and field like robot-description errors.
+#pragma once
+
+#include "runtime/control/pd_controller.hpp"
+#include "runtime/control/recovery_controller.hpp"
+#include "runtime/model/kernel_table.hpp"
+#include "runtime/simulation/simulator.hpp"
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace recoverdyn::runtime {
+
+// "file:line: field: reason"; derives from std::invalid_argument (user input, exit status 2).
+class ScenarioError : public std::invalid_argument {
+ public:
+  ScenarioError(std::string file, int line, std::string field, std::string reason);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string field_;
+  std::string reason_;
+};
+
+enum class ControlLaw { none, pd, recovery };
+
+struct Scenario {
+  std::string file;         // the scenario file as given
+  std::string name;         // `scenario`, default: the file's stem
+  std::string description;
+  std::string robot_file;   // resolved path of the robot description
+  std::string robot_name;   // its `robot` field: the kernel table's name
+  const KernelTable* kernels = nullptr;
+  std::vector<std::string> failed_joints;
+  ControlLaw law = ControlLaw::none;
+  std::vector<PdTerm> pd_terms;  // law == pd
+  RecoveryGains recovery;        // law == recovery
+  SimulationSetup setup;
+};
+
+using KernelLookup = std::function<const KernelTable*(const std::string& robot_name)>;
+
+// Reads and validates a scenario; robot kernels are looked up by name (default: the generated
+// robots linked into this binary). Throws ScenarioError.
+Scenario load_scenario(const std::string& path, const KernelLookup& lookup = {});
+Scenario parse_scenario(const std::string& text, const std::string& file, const KernelLookup& lookup = {});
+
+// The controller the scenario describes, over `model` (which must outlive it).
+std::unique_ptr<Controller> make_controller(const Scenario& scenario, const RobotModel& model);
+
+}  // namespace recoverdyn::runtime
