@@ -1,0 +1,105 @@
+// recoverdyn generate ROBOT.yaml -o DIR [--stats] [--christoffel auto|always|never] [--set ...]:
+// a small C++ library for one robot (see generator/codegen/robot_library.hpp).
+// recoverdyn generate --registry generated/registry.cpp generated/*/ : the runtime's list of
+// every generated robot (one directory per robot, named after it).
+#include "generator/cli/cli_common.hpp"
+#include "generator/codegen/robot_library.hpp"
+#include "generator/description/description_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+namespace recoverdyn::cli {
+
+namespace {
+
+struct GenerateCommandOptions {
+  std::vector<std::string> inputs;
+  std::string output_directory;
+  std::string registry;
+  std::string christoffel = "auto";
+  std::string label;
+  std::vector<std::string> set;
+  bool stats = false;
+};
+
+// The description as the generated files name it: relative to the working directory when it
+// lies below it (so output does not depend on where the checkout is), else the file name.
+std::string description_label(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path absolute = fs::absolute(path).lexically_normal();
+  fs::path relative = absolute.lexically_relative(fs::current_path());
+  if (!relative.empty() && *relative.begin() != "..") return relative.generic_string();
+  return absolute.filename().generic_string();
+}
+
+int run_registry(const GenerateCommandOptions& o) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> names;
+  for (const auto& dir : o.inputs) {
+    fs::path p = fs::path(dir);
+    if (p.filename().empty()) p = p.parent_path();  // "generated/x/"
+    std::string name = p.filename().string();
+    if (!fs::exists(p / (name + "_kernel_table.cpp")))
+      throw UsageError(fmt::format("{}: not a generated robot directory (no {}_kernel_table.cpp)", dir, name));
+    names.push_back(name);
+  }
+  write_file_atomically(o.registry, codegen::registry_source(names));
+  std::cout << fmt::format("wrote {} ({} robots)\n", o.registry, names.size());
+  return 0;
+}
+
+int run_generate(const GenerateCommandOptions& o) {
+  if (!o.registry.empty()) return run_registry(o);
+  if (o.inputs.size() != 1) throw UsageError("generate: expected exactly one robot description");
+  if (o.output_directory.empty()) throw UsageError("generate: -o DIR is required");
+  codegen::GenerateOptions options;
+  if (o.christoffel == "always")
+    options.christoffel = codegen::GenerateOptions::Christoffel::always;
+  else if (o.christoffel == "never")
+    options.christoffel = codegen::GenerateOptions::Christoffel::never;
+  else if (o.christoffel != "auto")
+    throw UsageError("--christoffel: expected auto, always or never");
+
+  auto start = std::chrono::steady_clock::now();
+  RobotDescription robot = read_robot_description(o.inputs[0]);
+  apply_overrides(robot, parse_overrides(o.set));
+  std::string label = o.label.empty() ? description_label(o.inputs[0]) : o.label;
+  codegen::GeneratedLibrary lib = codegen::generate_robot_library(robot, label, options);
+  std::filesystem::create_directories(o.output_directory);
+  for (const auto& file : lib.files)
+    write_file_atomically((std::filesystem::path(o.output_directory) / file.name).string(), file.content);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.stats) {
+    std::cout << fmt::format("{}: {} kernels, {} failure-recovery pairs, generated in {:.2f} s\n", lib.robot,
+                             lib.kernels.size(), lib.failure_pairs, seconds);
+    std::cout << fmt::format("  {:<56} {:>8} {:>8} {:>6} {:>6}\n", "kernel", "mul", "add", "div", "calls");
+    for (const auto& k : lib.kernels)
+      std::cout << fmt::format("  {:<56} {:>8} {:>8} {:>6} {:>6}\n", k.name, k.count.multiplications,
+                               k.count.additions, k.count.divisions, k.count.function_calls);
+  } else {
+    std::cout << fmt::format("wrote {} files for {} to {}\n", lib.files.size(), lib.robot, o.output_directory);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_generate(CLI::App& app, CommandRunner& run) {
+  auto options = std::make_shared<GenerateCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("generate", "emit a C++ kernel library for a robot (or the runtime registry)");
+  cmd->add_option("inputs", options->inputs, "ROBOT.yaml, or with --registry the generated robot directories")
+      ->required();
+  cmd->add_option("-o,--output", options->output_directory, "output directory (e.g. generated/NAME)");
+  cmd->add_option("--registry", options->registry, "write the kernel registry source to this file");
+  cmd->add_option("--christoffel", options->christoffel, "emit christoffel(): auto (dof <= 4), always, never");
+  cmd->add_option("--label", options->label, "how the generated files name the description");
+  cmd->add_option("--set", options->set, "override design-parameter defaults: name=value[,name=value]");
+  cmd->add_flag("--stats", options->stats, "print the operation count of every kernel");
+  cmd->callback([&run, options] { run = [options] { return run_generate(*options); }; });
+}
+
+}  // namespace recoverdyn::cli

@@ -1,0 +1,59 @@
+// The kernels of one robot, built from its symbolic dynamics:
+//   every robot    mass_matrix, bias (= C qd), coriolis_matrix, inverse_dynamics,
+//                  forward_dynamics (emitted L D L^T), kinetic_energy, momentum (= H qd),
+//                  end_effector, end_effector_jacobian, link_origins; gravity and
+//                  potential_energy in a gravity field; christoffel where asked;
+//                  spring_force, damping_force for flexible joints (paper 2 eqs. 16a, 16b)
+//   free-floating  full_mass_matrix (base twist first), base_velocity, generalized_jacobian,
+//                  base_cm_from_system_cm. The base is eliminated numerically in the kernels
+//                  (Schur complement of the emitted full inertia, paper 1 eqs. A2-A4), and the
+//                  bias is the full quasi-velocity bias with the Euler-Poincare terms reduced
+//                  at the momentum-conserving base twist: c* = c_q - X^T c_b, X = H_bb^-1 H_bq.
+//   paper 1        for every (failed i, sacrificed j) with h_ij not identically zero: the
+//                  reduced dynamics H~, C~ of eqs. (9)-(11), the failure-recovery computed
+//                  torque of eq. (12), and the PD law of eq. (23).
+#pragma once
+
+#include "generator/codegen/kernel_spec.hpp"
+#include "generator/dynamics/symbolic_dynamics.hpp"
+
+#include <string>
+#include <vector>
+
+namespace recoverdyn::codegen {
+
+struct GenerateOptions {
+  enum class Christoffel { automatic, always, never };
+  Christoffel christoffel = Christoffel::automatic;  // automatic: dof <= 4
+  double default_singular_threshold = 1e-9;          // |h_ij| below it: Status::singular
+};
+
+struct FailurePair {
+  int failed = 0, sacrificed = 0;
+  std::string failed_name, sacrificed_name;
+};
+
+struct RobotKernels {
+  std::vector<KernelSpec> helpers;  // the generated source's anonymous namespace
+  std::vector<KernelSpec> kernels;  // the public API, in header order
+  std::vector<FailurePair> failure_pairs;
+  std::vector<std::string> support_sources;  // numeric blocks the kernels use
+  bool free_floating = false;
+  bool has_gravity = false;
+  bool flexible = false;
+  bool christoffel = false;
+  int base_dim = 0;  // free-floating: base twist components (planar 3, spatial 6)
+  std::vector<std::string> notes;  // for the header comment
+};
+
+RobotKernels build_kernels(const SymbolicDynamics& dynamics, const GenerateOptions& options);
+
+// Pairs (i, j), i != j, whose inertia coupling h_ij (paper 1: the failed joint i can be driven
+// through joint j only if h_ij != 0) is not identically zero, decided exactly: h_ij evaluated
+// in exact rationals at random rational torus points with random positive design parameters
+// (a nonzero value certifies it; zero at every point means identically zero with error
+// probability below (D/2^31)^points, Schwartz-Zippel). Free-floating robots: H* computed exactly
+// from the full inertia by the Schur complement at each point.
+std::vector<FailurePair> coupled_pairs(const SymbolicDynamics& dynamics, int points = 6);
+
+}  // namespace recoverdyn::codegen

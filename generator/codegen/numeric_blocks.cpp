@@ -1,0 +1,237 @@
+#include "generator/codegen/numeric_blocks.hpp"
+
+namespace recoverdyn::codegen {
+
+std::string ldlt_source() {
+  return R"(// L D L^T factorization of a symmetric n x n matrix A (row-major, lower triangle read), in place:
+// D on the diagonal, the unit lower factor L below it. No pivoting (A is an inertia matrix).
+// False when a pivot is not positive relative to the largest diagonal entry, i.e. A is not
+// positive definite numerically; nothing is divided by such a pivot.
+template <int n>
+bool ldlt_factor(double* A) {
+  double scale = 0.0;
+  for (int i = 0; i < n; ++i) scale = A[i * n + i] > scale ? A[i * n + i] : scale;
+  for (int j = 0; j < n; ++j) {
+    double v[n] = {};
+    double d = A[j * n + j];
+    for (int k = 0; k < j; ++k) {
+      v[k] = A[j * n + k] * A[k * n + k];
+      d -= A[j * n + k] * v[k];
+    }
+    if (!(d > 1e-14 * scale)) return false;
+    A[j * n + j] = d;
+    const double inverse_pivot = 1.0 / d;
+    for (int i = j + 1; i < n; ++i) {
+      double a = A[i * n + j];
+      for (int k = 0; k < j; ++k) a -= A[i * n + k] * v[k];
+      A[i * n + j] = a * inverse_pivot;
+    }
+  }
+  return true;
+}
+
+// Solves (L D L^T) x = b in place; x holds b on entry.
+template <int n>
+void ldlt_solve(const double* LD, double* x) {
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < i; ++k) x[i] -= LD[i * n + k] * x[k];
+  for (int i = 0; i < n; ++i) x[i] /= LD[i * n + i];
+  for (int i = n - 1; i >= 0; --i)
+    for (int k = i + 1; k < n; ++k) x[i] -= LD[k * n + i] * x[k];
+}
+)";
+}
+
+std::string free_floating_source() {
+  return R"(// Momentum elimination of the free-floating base (paper 1 eqs. A2-A4, zero momentum): the base
+// twist is nu_b = -H_bb^-1 H_bq qd and the joint-space inertia is the Schur complement
+// H* = H_qq - H_bq^T H_bb^-1 H_bq. Hf is the full floating-base inertia (base twist first,
+// full_dim square). Writes X = H_bb^-1 H_bq (base_dim x dof) and H* (dof x dof); zeros and false
+// when H_bb is not positive definite numerically (a massless base).
+bool eliminate_base(const double* Hf, double* X, double* H_reduced) {
+  double LD[base_dim * base_dim];
+  for (int r = 0; r < base_dim; ++r)
+    for (int c = 0; c < base_dim; ++c) LD[r * base_dim + c] = Hf[r * full_dim + c];
+  if (!ldlt_factor<base_dim>(LD)) {
+    for (int i = 0; i < base_dim * dof; ++i) X[i] = 0.0;
+    for (int i = 0; i < dof * dof; ++i) H_reduced[i] = 0.0;
+    return false;
+  }
+  for (int j = 0; j < dof; ++j) {
+    double x[base_dim];
+    for (int r = 0; r < base_dim; ++r) x[r] = Hf[r * full_dim + base_dim + j];
+    ldlt_solve<base_dim>(LD, x);
+    for (int r = 0; r < base_dim; ++r) X[r * dof + j] = x[r];
+  }
+  for (int i = 0; i < dof; ++i)
+    for (int j = i; j < dof; ++j) {
+      double h = Hf[(base_dim + i) * full_dim + base_dim + j];
+      for (int r = 0; r < base_dim; ++r) h -= Hf[r * full_dim + base_dim + i] * X[r * dof + j];
+      H_reduced[i * dof + j] = h;
+      H_reduced[j * dof + i] = h;
+    }
+  return true;
+}
+
+// dH*/dq_k from dHf = dHf/dq_k: differentiating the Schur complement with
+// d(H_bb^-1) = -H_bb^-1 dH_bb H_bb^-1 gives
+//   dH* = dH_qq - dH_bq^T X - X^T dH_bq + X^T dH_bb X = dH_qq - dH_bq^T X + X^T W,
+// with W = dH_bb X - dH_bq.
+void reduced_inertia_derivative(const double* dHf, const double* X, double* dH_reduced) {
+  double W[base_dim * dof];
+  for (int r = 0; r < base_dim; ++r)
+    for (int j = 0; j < dof; ++j) {
+      double w = -dHf[r * full_dim + base_dim + j];
+      for (int s = 0; s < base_dim; ++s) w += dHf[r * full_dim + s] * X[s * dof + j];
+      W[r * dof + j] = w;
+    }
+  for (int i = 0; i < dof; ++i)
+    for (int j = i; j < dof; ++j) {
+      double h = dHf[(base_dim + i) * full_dim + base_dim + j];
+      for (int r = 0; r < base_dim; ++r)
+        h += X[r * dof + i] * W[r * dof + j] - dHf[r * full_dim + base_dim + i] * X[r * dof + j];
+      dH_reduced[i * dof + j] = h;
+      dH_reduced[j * dof + i] = h;
+    }
+}
+)";
+}
+
+std::string christoffel_source() {
+  return R"(// Christoffel symbols of the first kind from the inertia derivatives dH[k] = dH/dq_k (paper 1
+// eq. 8, h_imk): c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i), stored at (i * dof + j) * dof + k.
+void christoffel_from_derivatives(const double* dH, double* gamma) {
+  for (int i = 0; i < dof; ++i)
+    for (int j = 0; j < dof; ++j)
+      for (int k = 0; k < dof; ++k)
+        gamma[(i * dof + j) * dof + k] =
+            0.5 * (dH[k * dof * dof + i * dof + j] + dH[j * dof * dof + i * dof + k] - dH[i * dof * dof + j * dof + k]);
+}
+)";
+}
+
+std::string failure_recovery_source() {
+  return R"(// Paper 1 eqs. (8)-(11). With the failed joint's torque tau_i = 0, row i of H qdd + h = tau
+// (eq. 8) gives qdd_j = -(sum_{m != j} h_im qdd_m + h_i) / h_ij (eq. 9); substituted into the
+// rows r != i it leaves H~ zdd + C~ = tau~ (eq. 10) over z = q without q_j (eq. 11):
+//   H~_rm = h_rm - h_rj h_im / h_ij,   C~_r = h_r - h_rj h_i / h_ij   (r != i, m != j).
+// Singular (zeros written, no division) when |h_ij| < threshold or h_ij is not finite.
+Status reduce_failed_joint(int failed, int sacrificed, const double* H, const double* h, double threshold,
+                           double* H_reduced, double* C_reduced) {
+  const double coupling = H[failed * dof + sacrificed];
+  if (!(std::fabs(coupling) >= threshold) || !(std::fabs(coupling) <= 1e300)) {
+    for (int k = 0; k < (dof - 1) * (dof - 1); ++k) H_reduced[k] = 0.0;
+    for (int k = 0; k < dof - 1; ++k) C_reduced[k] = 0.0;
+    return Status::singular;
+  }
+  int row = 0;
+  for (int r = 0; r < dof; ++r) {
+    if (r == failed) continue;
+    const double ratio = H[r * dof + sacrificed] / coupling;
+    int column = 0;
+    for (int m = 0; m < dof; ++m) {
+      if (m == sacrificed) continue;
+      H_reduced[row * (dof - 1) + column] = H[r * dof + m] - ratio * H[failed * dof + m];
+      ++column;
+    }
+    C_reduced[row] = h[r] - ratio * h[failed];
+    ++row;
+  }
+  return Status::ok;
+}
+
+// Paper 1 eq. (12): tau~ = C~ + H~ (Kp (z_des - z) - Kd zdot), so that the reduced dynamics (10)
+// become zdd = Kp (z_des - z) - Kd zdot. tau gets tau~ in the working rows and 0 at the failed
+// joint; all zeros when singular.
+Status failure_recovery_law(int failed, int sacrificed, const double* q, const double* qd, const double* H,
+                            const double* h, const double* z_des, const double* kp, const double* kd,
+                            double threshold, double* tau) {
+  double H_reduced[(dof - 1) * (dof - 1)] = {};
+  double C_reduced[dof - 1] = {};
+  for (int r = 0; r < dof; ++r) tau[r] = 0.0;
+  if (reduce_failed_joint(failed, sacrificed, H, h, threshold, H_reduced, C_reduced) != Status::ok)
+    return Status::singular;
+  double commanded[dof - 1] = {};
+  int k = 0;
+  for (int m = 0; m < dof; ++m) {
+    if (m == sacrificed) continue;
+    commanded[k] = kp[k] * (z_des[k] - q[m]) - kd[k] * qd[m];
+    ++k;
+  }
+  int row = 0;
+  for (int r = 0; r < dof; ++r) {
+    if (r == failed) continue;
+    double t = C_reduced[row];
+    for (int c = 0; c < dof - 1; ++c) t += H_reduced[row * (dof - 1) + c] * commanded[c];
+    tau[r] = t;
+    ++row;
+  }
+  return Status::ok;
+}
+)";
+}
+
+OperationCount ldlt_factor_count(int n) {
+  OperationCount c;
+  for (int j = 0; j < n; ++j) {
+    c.multiplications += 2 * j + (n - 1 - j) * (j + 1);
+    c.additions += j + (n - 1 - j) * j;
+    c.divisions += 1;
+  }
+  return c;
+}
+
+OperationCount ldlt_solve_count(int n) {
+  OperationCount c;
+  c.multiplications = static_cast<long>(n) * (n - 1);
+  c.additions = static_cast<long>(n) * (n - 1);
+  c.divisions = n;
+  return c;
+}
+
+OperationCount eliminate_base_count(int base_dim, int dof) {
+  OperationCount c = ldlt_factor_count(base_dim);
+  for (int j = 0; j < dof; ++j) c += ldlt_solve_count(base_dim);
+  long pairs = static_cast<long>(dof) * (dof + 1) / 2;
+  c.multiplications += pairs * base_dim;
+  c.additions += pairs * base_dim;
+  return c;
+}
+
+OperationCount reduced_inertia_derivative_count(int base_dim, int dof) {
+  OperationCount c;
+  c.multiplications = static_cast<long>(base_dim) * dof * base_dim;
+  c.additions = static_cast<long>(base_dim) * dof * base_dim;
+  long pairs = static_cast<long>(dof) * (dof + 1) / 2;
+  c.multiplications += pairs * 2 * base_dim;
+  c.additions += pairs * 2 * base_dim;
+  return c;
+}
+
+OperationCount christoffel_from_derivatives_count(int dof) {
+  OperationCount c;
+  long n3 = static_cast<long>(dof) * dof * dof;
+  c.multiplications = n3;
+  c.additions = 2 * n3;
+  return c;
+}
+
+OperationCount coriolis_from_christoffel_count(int dof) { return matrix_vector_count(dof * dof, dof); }
+
+OperationCount failure_recovery_law_count(int dof) {
+  OperationCount c;
+  long m = dof - 1;
+  c.divisions = m;
+  c.multiplications = m * m + m + 2 * m + m * m;
+  c.additions = m * m + m + 2 * m + m * m;
+  return c;
+}
+
+OperationCount matrix_vector_count(int rows, int cols) {
+  OperationCount c;
+  c.multiplications = static_cast<long>(rows) * cols;
+  c.additions = static_cast<long>(rows) * cols;
+  return c;
+}
+
+}  // namespace recoverdyn::codegen

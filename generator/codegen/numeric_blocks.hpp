@@ -1,0 +1,31 @@
+// The fixed-size numeric building blocks the emitted kernels share (written once into each
+// generated source's anonymous namespace): L D L^T factorization and solve, elimination of a
+// free-floating base by momentum conservation (Schur complement), derivatives of the reduced
+// inertia, Christoffel symbols from inertia derivatives and the failure-recovery reduction of
+// paper 1 eqs. (9)-(12). No heap, no virtual calls; sizes are compile-time constants.
+// Each block comes with its operation count, from its loop bounds.
+#pragma once
+
+#include "generator/codegen/operation_count.hpp"
+
+#include <string>
+
+namespace recoverdyn::codegen {
+
+// Source text. Requires `dof` (and, for the free-floating blocks, `base_dim` and `full_dim`)
+// as constexpr ints and `Status` in scope.
+std::string ldlt_source();
+std::string free_floating_source();        // eliminate_base, reduced_inertia_derivative
+std::string christoffel_source();           // christoffel_from_derivatives
+std::string failure_recovery_source();      // reduce_failed_joint, failure_recovery_law
+
+OperationCount ldlt_factor_count(int n);
+OperationCount ldlt_solve_count(int n);
+OperationCount eliminate_base_count(int base_dim, int dof);
+OperationCount reduced_inertia_derivative_count(int base_dim, int dof);  // one coordinate
+OperationCount christoffel_from_derivatives_count(int dof);
+OperationCount coriolis_from_christoffel_count(int dof);
+OperationCount failure_recovery_law_count(int dof);
+OperationCount matrix_vector_count(int rows, int cols);  // y = A x (+ b)
+
+}  // namespace recoverdyn::codegen
