@@ -1,0 +1,84 @@
+#include "generator/analysis/coupling.hpp"
+
+#include "generator/symbolic/trig_canonical.hpp"
+
+#include <sstream>
+
+namespace recoverdyn::analysis {
+
+using namespace GiNaC;
+
+namespace {
+std::string text_of(const ex& e) {
+  std::ostringstream s;
+  s << e;
+  return s.str();
+}
+std::string latex_of(const ex& e) {
+  std::ostringstream s;
+  s << latex << e;
+  return s.str();
+}
+}  // namespace
+
+CouplingResult analyze_coupling(const AnalysisModel& model, const ExactZeroTester& tester, int failed, int working) {
+  CouplingResult r;
+  r.failed = failed;
+  r.working = working;
+  const ex h = model.inertia(failed, working);
+  const ex h_symbolic = model.inertia_symbolic(failed, working);
+  r.value_expression = h;
+  ZeroDecision d = tester.decide(h);
+  r.coupled = !d.identically_zero;
+  r.method = d.method;
+  TrigCanonicalizer canon(model.coordinates);
+  const bool symbolic_known = !model.symbolic_canonical.empty();
+  if (d.canonical) {
+    ex shown = canon.to_trig_functions(*d.canonical);
+    r.expression = text_of(shown);
+    r.expression_latex = latex_of(shown);
+  }
+  if (r.coupled) {
+    if (d.numerator) {
+      std::optional<ex> symbolic_numerator;
+      if (symbolic_known) symbolic_numerator = model.symbolic_canonical[failed][working].numerator;
+      r.vanishes = zero_set_of(*d.numerator, symbolic_numerator, model.coordinates);
+    } else {
+      r.vanishes.kind = ZeroSet::Kind::not_computed;
+      r.vanishes.equation = "not computed: expression too large";
+    }
+    return r;
+  }
+  r.vanishes.kind = ZeroSet::Kind::everywhere;
+  if (model.parameters.empty()) {
+    r.decoupling_conditions = conditions_not_computed(ParameterConditions::Status::no_symbols, "no design symbols declared");
+    return r;
+  }
+  if (!symbolic_known) {
+    r.decoupling_conditions = conditions_not_computed(ParameterConditions::Status::not_computed,
+                                                      "not computed: expression too large");
+    return r;
+  }
+  const RationalEntry& entry = model.symbolic_canonical[failed][working];
+  // Which single symbol, let free with the others at their values, makes h_ij nonzero?
+  // (h_ij = N / D with D != 0, so h_ij vanishes identically exactly when N does.)
+  for (const auto& p : model.parameters) {
+    exmap others = model.values;
+    others.erase(p);
+    ex num = canon.reduce_polynomial(entry.numerator.subs(others));
+    if (num.is_zero()) continue;
+    CouplingBreaker b;
+    b.symbol = p.get_name();
+    ex den = canon.reduce_polynomial(entry.denominator.subs(others));
+    ex shown = canon.to_trig_functions(factor((num / den).normal()));
+    b.expression = text_of(shown);
+    b.expression_latex = latex_of(shown);
+    r.breakers.push_back(b);
+  }
+  r.decoupling_conditions = solve_polynomial_system(coordinate_coefficients(entry.numerator, model.coordinates),
+                                                    model.parameters, *model.robot, {entry.denominator},
+                                                    model.coordinates);
+  return r;
+}
+
+}  // namespace recoverdyn::analysis

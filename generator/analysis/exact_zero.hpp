@@ -1,0 +1,47 @@
+// Deciding exactly whether an expression in the coordinates vanishes identically on the torus.
+// Small expressions: the canonical form (TrigCanonicalizer, reduction modulo s^2 + c^2 - 1) -
+// its numerator is zero exactly when the expression is. Expressions too large to canonicalise
+// (spatial free-floating models): exact rational evaluation at random torus points
+// (torus_identity_test). One nonzero value certifies "not identically zero"; k zero values
+// leave a Schwartz-Zippel error bound. Never floating point.
+#pragma once
+
+#include "generator/symbolic/coordinates.hpp"
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace recoverdyn::analysis {
+
+struct ZeroDecision {
+  bool identically_zero = false;
+  std::string method;                  // "canonical form" or "exact torus evaluation, k points"
+  std::optional<GiNaC::ex> numerator;  // canonical numerator (canonical form only)
+  std::optional<GiNaC::ex> canonical;  // canonical rational form (canonical form only)
+};
+
+class ExactZeroTester {
+ public:
+  // max_nodes: the largest expression (shared DAG nodes) that is canonicalised.
+  ExactZeroTester(std::vector<Coordinate> coordinates, std::vector<GiNaC::symbol> parameters,
+                  std::size_t max_nodes = 1500, int torus_points = 8);
+  ZeroDecision decide(const GiNaC::ex& e) const;
+  // Whether every one of `expressions` vanishes identically (one shared tape for the torus test).
+  ZeroDecision decide_all(const std::vector<GiNaC::ex>& expressions) const;
+  bool small_enough(const GiNaC::ex& e) const;
+  std::size_t nodes(const std::vector<GiNaC::ex>& expressions) const;
+  const std::vector<Coordinate>& coordinates() const { return coordinates_; }
+  const std::vector<GiNaC::symbol>& parameters() const { return parameters_; }
+  std::size_t max_nodes() const { return max_nodes_; }
+
+ private:
+  std::vector<Coordinate> coordinates_;
+  std::vector<GiNaC::symbol> parameters_;
+  std::size_t max_nodes_;
+  int torus_points_;
+};
+
+}  // namespace recoverdyn::analysis

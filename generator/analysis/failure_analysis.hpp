@@ -1,0 +1,59 @@
+// `recoverdyn analyze`: the exact failure-recoverability analysis of paper 1 for each failed
+// joint (or set of failed joints) of a described robot: dynamic coupling (eqs. 6-7), output
+// controllability of the linearisation (eqs. 2-6 and their k > 1 generalisation), ignorability
+// (eqs. 14-16) with the design conditions that would give it, the verdict, the joint to
+// sacrifice, the paper equations each verdict rests on and the method that decided it.
+#pragma once
+
+#include "generator/analysis/analysis_model.hpp"
+#include "generator/analysis/coupling.hpp"
+#include "generator/analysis/ignorability.hpp"
+#include "generator/analysis/output_controllability.hpp"
+#include "generator/analysis/verdict.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace recoverdyn::analysis {
+
+// A failure request that makes no sense for this robot (unknown name, a base coordinate of a
+// fixed or free-floating base, a coordinate named twice): exit status 2 in the CLI.
+struct AnalysisInputError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+struct FailureAnalysis {
+  std::vector<int> failed, working, passive;  // coordinate indices
+  std::vector<CouplingResult> couplings;      // each failed coordinate against each working one
+  std::vector<int> coupled_with;              // working coordinates with some h_fj != 0
+  OutputControllability controllability;
+  std::vector<IgnorabilityResult> ignorability;  // per failed coordinate
+  bool ignorable = false;                         // all failed coordinates ignorable
+  Verdict verdict = Verdict::not_recoverable;
+  std::string verdict_reason;
+  std::vector<std::string> equations;
+  std::string coupling_method, ignorability_method;
+  Recommendation recommendation;
+  std::vector<std::string> notes;
+};
+
+struct AnalysisReport {
+  std::string robot, description, base_mode, geometry;
+  std::vector<std::string> coordinates;
+  std::vector<bool> actuated;
+  std::vector<std::pair<std::string, std::string>> parameter_values;  // design symbol -> value
+  std::vector<IgnorabilityResult> survey;      // every coordinate: ignorable at all?
+  std::vector<FailureAnalysis> failures;
+  std::vector<std::string> notes;
+  AnalysisModel model;
+  double seconds = 0;
+
+  const std::string& name(int coordinate) const { return coordinates.at(coordinate); }
+};
+
+// failure_sets: each entry is one failure (k names); empty = every joint (and every actuated
+// base coordinate of a floating base) failing alone. `robot` must outlive the report.
+AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector<std::vector<std::string>>& failure_sets);
+
+}  // namespace recoverdyn::analysis
