@@ -1,0 +1,35 @@
+// recoverdyn vs DART (articulated-body recursions on a Skeleton built from the same description).
+#include <catch2/catch.hpp>
+
+#ifdef RECOVERDYN_HAVE_DART
+
+#include "tests/peers/support/check_agreement.hpp"
+#include "tests/peers/support/dart_peer.hpp"
+
+using namespace recoverdyn::peers;
+
+TEST_CASE("DART: iiwa7_fixed H and C qd + g", "[peers][dart]") { check_agreement("iiwa7_fixed", make_dart_peer, 201); }
+
+TEST_CASE("DART: pd1991_fixed_2link H and C qd", "[peers][dart]") {
+  check_agreement("pd1991_fixed_2link", make_dart_peer, 202);
+}
+
+TEST_CASE("DART: iiwa7_free_floating reduced H* and c*", "[peers][dart]") {
+  check_agreement("iiwa7_free_floating", make_dart_peer, 203);
+}
+
+TEST_CASE("DART: pd1991_free_floating (planar, free-joint base) H* and c*", "[peers][dart]") {
+  check_agreement("pd1991_free_floating", make_dart_peer, 204);
+}
+
+TEST_CASE("DART: iiwa7_floating full 13x13 H and bias", "[peers][dart]") {
+  check_agreement("iiwa7_floating", make_dart_peer, 205);
+}
+
+#else
+
+TEST_CASE("DART cross-validation", "[peers][dart]") {
+  WARN("SKIPPED: DART not found (install libdart-dev, scripts/install-deps.sh); no DART comparison ran");
+}
+
+#endif

@@ -1,0 +1,35 @@
+// recoverdyn vs MuJoCo (recursive CRBA / RNE on an MJCF model built from the same description).
+#include <catch2/catch.hpp>
+
+#ifdef RECOVERDYN_HAVE_MUJOCO
+
+#include "tests/peers/support/check_agreement.hpp"
+#include "tests/peers/support/mujoco_peer.hpp"
+
+using namespace recoverdyn::peers;
+
+TEST_CASE("MuJoCo: iiwa7_fixed H and C qd + g", "[peers][mujoco]") { check_agreement("iiwa7_fixed", make_mujoco_peer, 101); }
+
+TEST_CASE("MuJoCo: pd1991_fixed_2link H and C qd", "[peers][mujoco]") {
+  check_agreement("pd1991_fixed_2link", make_mujoco_peer, 102);
+}
+
+TEST_CASE("MuJoCo: iiwa7_free_floating reduced H* and c*", "[peers][mujoco]") {
+  check_agreement("iiwa7_free_floating", make_mujoco_peer, 103);
+}
+
+TEST_CASE("MuJoCo: pd1991_free_floating (planar, free-joint base) H* and c*", "[peers][mujoco]") {
+  check_agreement("pd1991_free_floating", make_mujoco_peer, 104);
+}
+
+TEST_CASE("MuJoCo: iiwa7_floating full 13x13 H and bias", "[peers][mujoco]") {
+  check_agreement("iiwa7_floating", make_mujoco_peer, 105);
+}
+
+#else
+
+TEST_CASE("MuJoCo cross-validation", "[peers][mujoco]") {
+  WARN("SKIPPED: MuJoCo not found (install libmujoco-dev, scripts/install-deps.sh); no MuJoCo comparison ran");
+}
+
+#endif
