@@ -10,7 +10,8 @@ PdController::PdController(const RobotModel& model, std::vector<PdTerm> terms)
 std::string PdController::description() const {
   std::string out = "PD (paper 1 eq. 23):";
   for (const PdTerm& t : terms_)
-    out += fmt::format(" tau_{} = {} ({} - {}) - {} {}_dot;", model_.coordinate_names()[t.torque_joint], t.kp,
+    out += fmt::format(" tau_{} = {}[{} ({} - {}) - {} {}_dot];", model_.coordinate_names()[t.torque_joint],
+                       t.sign < 0 ? "-" : "", t.kp,
                        t.set_point, model_.coordinate_names()[t.error_coordinate], t.kd,
                        model_.coordinate_names()[t.error_coordinate]);
   return out;
@@ -19,7 +20,7 @@ std::string PdController::description() const {
 ControlResult PdController::compute(double, const Vector& q, const Vector& qd, Vector& tau) const {
   tau = Vector::Zero(model_.dof());
   for (const PdTerm& t : terms_)
-    tau[t.torque_joint] += t.kp * (t.set_point - q[t.error_coordinate]) - t.kd * qd[t.error_coordinate];
+    tau[t.torque_joint] += t.sign * (t.kp * (t.set_point - q[t.error_coordinate]) - t.kd * qd[t.error_coordinate]);
   return ControlResult::success();
 }
 

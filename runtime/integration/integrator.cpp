@@ -32,12 +32,18 @@ std::vector<double> sample_times(double t0, double t_end, double period) {
 std::size_t integrate_sampled(const OdeRhs& rhs, OdeState& x, const std::vector<double>& times,
                               const IntegratorSettings& settings, const OdeObserver& observe) {
   if (times.empty()) return 0;
-  std::size_t evaluations = 0;
+  std::size_t evaluations = 0, since_sample = 0;
   auto system = [&](const OdeState& state, OdeState& dxdt, double t) {
     ++evaluations;
+    if (++since_sample > settings.max_evaluations_per_sample)
+      throw IntegrationStalled("t = " + std::to_string(t) + " s: the integrator makes no progress (" +
+                               std::to_string(since_sample) + " evaluations since the last sample): the motion diverges or is stiff");
     rhs(state, dxdt, t);
   };
-  auto observer = [&](const OdeState& state, double t) { observe(state, t); };
+  auto observer = [&](const OdeState& state, double t) {
+    since_sample = 0;
+    observe(state, t);
+  };
   if (times.size() == 1) {
     observe(x, times.front());
     return 0;

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,13 @@ struct IntegratorSettings {
   double max_step = 0;      // Dormand-Prince: largest step (0: unlimited)
   double initial_step = 1e-4;
   double fixed_step = 1e-3;  // RK4 step
+  // A run that needs more right-hand-side evaluations than this between two samples is
+  // diverging or stiff: integrate_sampled throws IntegrationStalled.
+  std::size_t max_evaluations_per_sample = 2'000'000;
+};
+
+struct IntegrationStalled : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 std::string to_string(IntegratorMethod method);

@@ -288,7 +288,7 @@ void Reader::read_pd(const YAML::Node& node) {
   for (std::size_t k = 0; k < terms.size(); ++k) {
     const YAML::Node t = terms[k];
     const std::string where = fmt::format("controller.terms[{}]", k);
-    check_keys(t, where, {"torque", "error", "kp", "kd", "set_point", "set_point_deg"});
+    check_keys(t, where, {"torque", "error", "kp", "kd", "set_point", "set_point_deg", "sign"});
     PdTerm term;
     const std::string torque = text(require(t, where, "torque"), where + ".torque");
     term.torque_joint = coordinate(t["torque"], where + ".torque", torque);
@@ -303,6 +303,10 @@ void Reader::read_pd(const YAML::Node& node) {
       fail(t["set_point_deg"], where + ".set_point_deg", "give set_point or set_point_deg, not both");
     if (t["set_point"].IsDefined()) term.set_point = number(t["set_point"], where + ".set_point");
     if (t["set_point_deg"].IsDefined()) term.set_point = number(t["set_point_deg"], where + ".set_point_deg") * kDegree;
+    if (t["sign"].IsDefined()) {
+      term.sign = number(t["sign"], where + ".sign");
+      if (term.sign != 1 && term.sign != -1) fail(t["sign"], where + ".sign", "must be 1 or -1");
+    }
     s_.pd_terms.push_back(term);
   }
 }

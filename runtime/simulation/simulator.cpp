@@ -255,6 +255,9 @@ SimulationResult Simulator::run(const ProgressCallback& progress) const {
   } catch (const SimulationStop& stop) {
     result.completed = false;
     result.stop_reason = stop.reason;
+  } catch (const IntegrationStalled& stall) {
+    result.completed = false;
+    result.stop_reason = stall.what();
   }
   return result;
 }
