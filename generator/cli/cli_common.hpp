@@ -35,6 +35,8 @@ void write_file_atomically(const std::string& path, const std::string& content);
 using CommandRunner = std::function<int()>;
 void register_derive(CLI::App& app, CommandRunner& run);
 void register_evaluate(CLI::App& app, CommandRunner& run);
+void register_simulate(CLI::App& app, CommandRunner& run);
+void register_plot(CLI::App& app, CommandRunner& run);
 void register_analyze(CLI::App& app, CommandRunner& run);
 void register_generate(CLI::App& app, CommandRunner& run);
 

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   cli::CommandRunner run;
   cli::register_derive(app, run);
   cli::register_evaluate(app, run);
+  cli::register_simulate(app, run);
+  cli::register_plot(app, run);
   cli::register_analyze(app, run);
   cli::register_generate(app, run);
   try {
