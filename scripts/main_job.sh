@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# The main job (README's first command, after building): the papers' examples end to end into
+# one output folder - exact failure-recoverability reports (`recoverdyn analyze`, Markdown and
+# JSON) for robots/pd1991_*.yaml, every scenario of robots/scenarios/ simulated
+# (`recoverdyn simulate`) and plotted (`recoverdyn plot`), and an index.md / index.html that
+# links everything. Usage: scripts/main_job.sh [OUT_DIR]   (default ./out)
+# The recoverdyn binary is $RECOVERDYN (default build/recoverdyn). A scenario whose robot has no
+# generated kernels, or a run stopped early, is reported in the index; the job goes on.
+set -uo pipefail
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+out="${1:-out}"
+bin="${RECOVERDYN:-$repo/build/recoverdyn}"
+case "$bin" in /*) ;; *) bin="$PWD/$bin" ;; esac
+if [ ! -x "$bin" ]; then
+  echo "main_job: no recoverdyn binary at $bin (build first, or set RECOVERDYN)" >&2
+  exit 2
+fi
+mkdir -p "$out/analysis" "$out/simulations" "$out/figures"
+out="$(cd "$out" && pwd)"
+index="$out/index.md"
+html_body=""
+md() { printf '%s\n' "$*" >> "$index"; }
+html() { html_body+="$*"$'\n'; }
+esc() { sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g'; }
+
+: > "$index"
+md "# recoverdyn main job"
+md ""
+md "Papadopoulos & Dubowsky (1991), *Failure recovery control for space robotic systems*: exact"
+md "recoverability analysis of the paper's robots, and the simulations of its examples (Figs. 2, 4-7)."
+md "Generated $(date -u '+%Y-%m-%d %H:%M UTC') by \`scripts/main_job.sh\` with \`$("$bin" --version 2>/dev/null)\`."
+md ""
+html "<h1>recoverdyn main job</h1><p>Papadopoulos &amp; Dubowsky (1991), <i>Failure recovery control for space robotic systems</i>: exact recoverability analysis and simulations of the paper's examples.</p>"
+
+# ------------------------------------------------------------------ analysis reports
+md "## Failure-recoverability analysis"
+md ""
+html "<h2>Failure-recoverability analysis</h2><ul>"
+if "$bin" analyze --help > /dev/null 2>&1; then
+  for robot in "$repo"/robots/pd1991_*.yaml; do
+    name="$(basename "$robot" .yaml)"
+    echo "main_job: analyze $name" >&2
+    "$bin" analyze "$robot" --markdown > "$out/analysis/$name.md" 2> "$out/analysis/$name.log"
+    markdown_status=$?
+    "$bin" analyze "$robot" --json > "$out/analysis/$name.json" 2>> "$out/analysis/$name.log"
+    json_status=$?
+    echo "analyze --markdown: exit status $markdown_status; --json: exit status $json_status" >> "$out/analysis/$name.log"
+    if [ $markdown_status -eq 0 ] && [ $json_status -eq 0 ]; then
+      md "- **$name**: [report](analysis/$name.md) · [JSON](analysis/$name.json)"
+      html "<li><b>$name</b>: <a href=\"analysis/$name.md\">report</a> · <a href=\"analysis/$name.json\">JSON</a></li>"
+    else
+      md "- **$name**: analysis failed, see [log](analysis/$name.log)"
+      html "<li><b>$name</b>: analysis failed, see <a href=\"analysis/$name.log\">log</a></li>"
+    fi
+  done
+else
+  md "- \`recoverdyn analyze\` is not available in this build."
+  html "<li><code>recoverdyn analyze</code> is not available in this build.</li>"
+fi
+md ""
+html "</ul>"
+
+# ------------------------------------------------------------------ simulations
+md "## Simulations"
+md ""
+html "<h2>Simulations</h2>"
+for scenario in "$repo"/robots/scenarios/*.yaml; do
+  name="$(basename "$scenario" .yaml)"
+  csv="$out/simulations/$name.csv"
+  log="$out/simulations/$name.log"
+  description="$(sed -n 's/^description: *//p' "$scenario" | head -1)"
+  echo "main_job: simulate $name" >&2
+  "$bin" simulate "$scenario" -o "$csv" > "$log" 2>&1
+  status=$?
+  md "### $name"
+  md ""
+  md "$description"
+  md ""
+  html "<h3>$name</h3><p>$(printf '%s' "$description" | esc)</p>"
+  if [ $status -eq 0 ] || [ $status -eq 3 ]; then
+    [ $status -eq 3 ] && md "**Stopped early:** $(grep 'stopped early' "$log" | sed 's/^recoverdyn: //')" && md ""
+    md "Scenario: \`robots/scenarios/$name.yaml\` · data: [CSV](simulations/$name.csv) · [log](simulations/$name.log)"
+    md ""
+    html "<p>Scenario <code>robots/scenarios/$name.yaml</code> · <a href=\"simulations/$name.csv\">CSV</a> · <a href=\"simulations/$name.log\">log</a></p>"
+    if "$bin" plot "$csv" -o "$out/figures/$name" >> "$log" 2>&1; then
+      md "![$name time histories](figures/${name}_time.png)"
+      md ""
+      md "![$name inertial motion](figures/${name}_motion.png)"
+      md ""
+      html "<p><img src=\"figures/${name}_time.svg\" width=\"800\"><br><img src=\"figures/${name}_motion.svg\" width=\"800\"></p>"
+    else
+      md "Plotting failed, see the log."
+      html "<p>Plotting failed, see the log.</p>"
+    fi
+  else
+    md "Not simulated: \`$(tail -1 "$log" | sed 's/^recoverdyn: //')\`"
+    md ""
+    html "<p>Not simulated: <code>$(tail -1 "$log" | sed 's/^recoverdyn: //' | esc)</code></p>"
+  fi
+done
+
+{
+  echo "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>recoverdyn main job</title>"
+  echo "<style>body{font-family:sans-serif;max-width:900px;margin:2em auto}img{border:1px solid #ddd}</style></head><body>"
+  printf '%s' "$html_body"
+  echo "</body></html>"
+} > "$out/index.html"
+echo "main job done: open $out/index.md (or $out/index.html)"
