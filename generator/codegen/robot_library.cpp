@@ -26,6 +26,9 @@ std::string base_text(BaseMode mode) {
     case BaseMode::free_floating:
       return "free-floating: the base is eliminated by momentum conservation (zero momentum, paper 1 eqs. A2-A4); "
              "positions in the base frame, origin at the base CM";
+    case BaseMode::attitude_controlled:
+      return "attitude-controlled: base attitude actuated (reaction wheels), system CM fixed (paper 2 eq. 27); "
+             "positions in the base frame, origin at the base CM";
   }
   return "";
 }

@@ -213,7 +213,8 @@ void Reader::read_base(const YAML::Node& node) {
   if (mode == "fixed" || mode == "free-flying") robot_.base.mode = BaseMode::fixed;
   else if (mode == "floating") robot_.base.mode = BaseMode::floating;
   else if (mode == "free-floating") robot_.base.mode = BaseMode::free_floating;
-  else fail(node["mode"], "base.mode", "unknown base mode '" + mode + "' (expected fixed, floating or free-floating)");
+  else if (mode == "attitude-controlled" || mode == "reaction-wheel") robot_.base.mode = BaseMode::attitude_controlled;
+  else fail(node["mode"], "base.mode", "unknown base mode '" + mode + "' (expected fixed, floating, free-floating or attitude-controlled)");
 
   InertialData& in = robot_.base.inertial;
   in.mass = constant(0);
@@ -382,12 +383,12 @@ RobotDescription Reader::read(const std::string& text) {
   bool planar = robot_.geometry == Geometry::planar;
   collect_symbols(root, "");
   robot_.mount = read_placement(YAML::Node(), "mount", false);
-  read_base(root["base"]);
+  read_base(require(root, "", "base"));  // a missing base is reported at the root's line
   if (root["mount"].IsDefined()) {
     if (planar) fail(root["mount"], "mount", "a planar description places joint 1 with base.r0, not mount");
     robot_.mount = read_placement(root["mount"], "mount", false);
   }
-  read_links(root["links"]);
+  read_links(require(root, "", "links"));  // a missing chain too
   for (std::size_t i = 1; i < robot_.links.size(); ++i)
     if (robot_.links[i].motor.has_value() != robot_.links[0].motor.has_value())
       fail_line(robot_.links[i].line, "links[" + std::to_string(i) + "].motor",

@@ -7,6 +7,7 @@ const char* to_string(BaseMode mode) {
     case BaseMode::fixed: return "fixed";
     case BaseMode::floating: return "floating";
     case BaseMode::free_floating: return "free-floating";
+    case BaseMode::attitude_controlled: return "attitude-controlled";
   }
   return "?";
 }

@@ -25,7 +25,9 @@ struct Parameter {
 using Vector3P = std::array<Parameter, 3>;
 
 enum class Geometry { planar, spatial };
-enum class BaseMode { fixed, floating, free_floating };
+// attitude_controlled: paper 2's free-flying mode (eq. 27): the base attitude is a coordinate
+// actuated by reaction wheels, the system CM stays fixed (linear momentum eliminated).
+enum class BaseMode { fixed, floating, free_floating, attitude_controlled };
 enum class JointType { revolute, prismatic };
 
 const char* to_string(BaseMode mode);

@@ -58,4 +58,24 @@ FreeFloatingReduction reduce_free_floating(const MassMatrixBlocks& blocks, const
   return r;
 }
 
+LinearMomentumReduction eliminate_linear_momentum(const MassMatrixBlocks& blocks, const ex& total_mass) {
+  const unsigned d = blocks.linear_dim;
+  const unsigned rest = blocks.full.rows() - d;
+  const matrix& H = blocks.full;
+  // H = [[M 1, X], [X^T, Y]]: M v0 + X (w0, qdot) = 0  =>  reduced Y - X^T X / M.
+  matrix X = block(H, 0, d, d, rest), Y = block(H, d, d, rest, rest);
+  ex inv_mass = pow(total_mass, -1);
+  LinearMomentumReduction r;
+  matrix correction = m_(X.transpose().mul(X).mul_scalar(inv_mass));
+  r.inertia = matrix(rest, rest);
+  for (unsigned i = 0; i < rest; ++i)
+    for (unsigned j = i; j < rest; ++j) {
+      ex v = Y(i, j) - correction(i, j);
+      r.inertia(i, j) = v;
+      r.inertia(j, i) = v;
+    }
+  r.base_linear_map = m_(X.mul_scalar(-inv_mass));
+  return r;
+}
+
 }  // namespace recoverdyn

@@ -18,4 +18,12 @@ struct FreeFloatingReduction {
 
 FreeFloatingReduction reduce_free_floating(const MassMatrixBlocks& blocks, const GiNaC::ex& total_mass);
 
+// Linear momentum only (CM fixed, base attitude kept: paper 2 eq. 27): the inertia matrix over
+// (base angular velocity, joint rates) and the map (w0, qdot) -> base-CM velocity (base frame).
+struct LinearMomentumReduction {
+  GiNaC::matrix inertia;             // (angular + N) square
+  GiNaC::matrix base_linear_map;     // linear_dim x (angular + N)
+};
+LinearMomentumReduction eliminate_linear_momentum(const MassMatrixBlocks& blocks, const GiNaC::ex& total_mass);
+
 }  // namespace recoverdyn

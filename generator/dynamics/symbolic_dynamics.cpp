@@ -87,6 +87,42 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
       d.velocity = velocity_terms(d.inertia, d.coordinates);
       break;
     }
+    case BaseMode::attitude_controlled: {
+      d.full_blocks = mass_matrix_blocks(kin, true);
+      d.attitude_controlled = eliminate_linear_momentum(d.full_blocks, kin.total_mass);
+      d.inertia = d.attitude_controlled->inertia;
+      std::vector<Coordinate> base;
+      if (planar) {
+        // The body-frame metric does not depend on theta0: theta0 is an ordinary coordinate here.
+        base.push_back(make_coordinate("theta0", CoordinateKind::base_angular, true, true));
+      } else {
+        for (const char* name : {"rx0", "ry0", "rz0"}) {
+          base.push_back(make_coordinate(name, CoordinateKind::base_angular, true, true));
+          base.back().quasi = true;
+        }
+        d.quasi_velocity_base = true;
+      }
+      d.coordinates = base;
+      d.coordinates.insert(d.coordinates.end(), chain.begin(), chain.end());
+      d.velocity = velocity_terms(d.inertia, d.coordinates);
+      if (!planar) {
+        // Euler-Poincare term of the rotation group: torque rows gain w x p_w (p = H nu).
+        const unsigned dim = 3 + n;
+        matrix nu(dim, 1);
+        for (unsigned i = 0; i < dim; ++i) nu(i, 0) = d.coordinates[i].qd;
+        matrix p = m_(d.inertia.mul(nu));
+        matrix spw = skew(matrix{{p(0, 0)}, {p(1, 0)}, {p(2, 0)}});
+        for (unsigned r = 0; r < 3; ++r) {
+          ex torque = 0;
+          for (unsigned c = 0; c < 3; ++c) {
+            d.velocity.coriolis(r, c) += -spw(r, c);
+            torque += -spw(r, c) * nu(c, 0);
+          }
+          d.velocity.bias(r, 0) += torque;
+        }
+      }
+      break;
+    }
     case BaseMode::floating: {
       d.full_blocks = mass_matrix_blocks(kin, true);
       if (planar) {

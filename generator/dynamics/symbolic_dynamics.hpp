@@ -4,6 +4,8 @@
 //   floating       base coordinates (planar x0, y0, theta0; spatial base twist in the base frame:
 //                  vx0, vy0, vz0, wx0, wy0, wz0 as quasi-velocities) followed by the joints
 //   free-floating  the joint coordinates; the base is eliminated by momentum conservation
+//   attitude-controlled  base attitude (planar theta0; spatial wx0, wy0, wz0 quasi-velocities,
+//                  rx0..rz0) then the joints; linear momentum eliminated (paper 2 eq. 27)
 #pragma once
 
 #include "generator/description/robot_description.hpp"
@@ -35,6 +37,7 @@ struct SymbolicDynamics {
   std::optional<GiNaC::matrix> damping_force; // dD/dTheta_dot
   std::optional<GiNaC::matrix> motor_input;   // generalized forces per motor torque: [0; n] (eq. 19c)
   std::optional<FreeFloatingReduction> free_floating;  // free-floating bases
+  std::optional<LinearMomentumReduction> attitude_controlled;  // attitude-controlled bases
   MassMatrixBlocks full_blocks;                         // with base twist (moving bases)
   GiNaC::matrix end_effector;                           // position, base frame (fixed: world)
 
