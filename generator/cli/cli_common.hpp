@@ -39,5 +39,6 @@ void register_simulate(CLI::App& app, CommandRunner& run);
 void register_plot(CLI::App& app, CommandRunner& run);
 void register_analyze(CLI::App& app, CommandRunner& run);
 void register_generate(CLI::App& app, CommandRunner& run);
+void register_tune(CLI::App& app, CommandRunner& run);
 
 }  // namespace recoverdyn::cli

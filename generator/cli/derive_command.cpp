@@ -114,6 +114,23 @@ int run_derive(const DeriveOptions& o) {
   std::cout << fmt::format("robot {} ({} base, {} geometry): coordinates {}\n", robot.name, to_string(robot.base.mode),
                            robot.geometry == Geometry::planar ? "planar" : "spatial", coordinate_list);
   std::cout << "notation: cN = cos(qN), sN = sin(qN), qNd = time derivative of qN\n\n";
+  if (d.free_floating) {
+    // The reduction in the paper's A2 form: small polynomials, then the rational H*.
+    const auto& ff = *d.free_floating;
+    std::cout << "Momentum reduction (zero momentum, system CM fixed; paper 1 eq. A2 form):\n";
+    std::cout << "  angular momentum about the system CM = D w0 + W qd, with\n";
+    for (unsigned r = 0; r < ff.locked_inertia.rows(); ++r)
+      for (unsigned k = 0; k < ff.locked_inertia.cols(); ++k)
+        std::cout << fmt::format("  D_{}{}{}{}\n", r, k, eq, show(ff.locked_inertia(r, k)));
+    for (unsigned r = 0; r < ff.angular_momentum_map.rows(); ++r)
+      for (unsigned k = 0; k < n; ++k)
+        std::cout << fmt::format("  W_{},{}{}{}\n", r, d.coordinates[k].name, eq, show(ff.angular_momentum_map(r, k)));
+    std::cout << "  joint inertia after the linear momentum, J = H_qq - H_vq^T H_vq / M:\n";
+    for (unsigned i = 0; i < n; ++i)
+      for (unsigned k = i; k < n; ++k)
+        std::cout << fmt::format("  J_{}{}{}{}\n", d.coordinates[i].name, d.coordinates[k].name, eq, show(ff.joint_inertia_cm(i, k)));
+    std::cout << "  H = J - W^T D^-1 W\n\n";
+  }
   std::cout << "Inertia matrix H(q) (paper 1 eq. 1" << (d.free_floating ? ", momentum-reduced as in eqs. A2-A4" : "")
             << "):\n";
   for (unsigned i = 0; i < n; ++i)

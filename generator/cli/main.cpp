@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cli::register_plot(app, run);
   cli::register_analyze(app, run);
   cli::register_generate(app, run);
+  cli::register_tune(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -45,6 +45,8 @@ FreeFloatingReduction reduce_free_floating(const MassMatrixBlocks& blocks, const
   FreeFloatingReduction r;
   r.locked_inertia = locked;
   r.locked_inertia_determinant = det_locked;
+  r.angular_momentum_map = W;
+  r.joint_inertia_cm = H1;
   r.base_angular_map = m_(adj.mul(W).mul_scalar(-inv_det));
   matrix correction = m_(W.transpose().mul(adj).mul(W).mul_scalar(inv_det));
   r.reduced_inertia = matrix(n, n);

@@ -13,6 +13,10 @@ struct FreeFloatingReduction {
   GiNaC::matrix base_angular_map;      // w0 = base_angular_map * qdot (base frame; planar 1 x N)
   GiNaC::matrix base_linear_map;       // v0 (base CM velocity, base frame) = base_linear_map * qdot
   GiNaC::matrix locked_inertia;        // system inertia about the system CM, base axes (planar 1x1)
+  // Angular momentum about the system CM = locked_inertia w0 + angular_momentum_map qdot; planar:
+  // paper 1's D and (D1 + D2, D2) of eq. A2. H* = joint_inertia_cm - W^T locked^-1 W.
+  GiNaC::matrix angular_momentum_map;  // W (angular dim x N)
+  GiNaC::matrix joint_inertia_cm;      // H_qq - Hv^T Hv / M: joint block after the linear momentum
   GiNaC::ex locked_inertia_determinant;
 };
 
