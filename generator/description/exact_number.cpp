@@ -68,7 +68,8 @@ std::optional<GiNaC::ex> parse_exact_number(const std::string& raw) {
   if (auto slash = text.find('/'); slash != std::string::npos) {
     numerator = trim(text.substr(0, slash));
     denominator = trim(text.substr(slash + 1));
-    if (denominator.find('/') != std::string::npos) return std::nullopt;
+    // "pi/" or "1/" (nothing after the slash) is not a number
+    if (denominator.empty() || denominator.find('/') != std::string::npos) return std::nullopt;
   }
   GiNaC::ex value;
   std::string factor = numerator;
