@@ -26,6 +26,11 @@ TEST_CASE("DART: iiwa7_floating full 13x13 H and bias", "[peers][dart]") {
   check_agreement("iiwa7_floating", make_dart_peer, 205);
 }
 
+TEST_CASE("DART: a 0.1 mm CM error is detected on every robot", "[peers][dart][negative]") {
+  for (const char* robot : {"iiwa7_fixed", "pd1991_fixed_2link", "iiwa7_free_floating", "pd1991_free_floating", "iiwa7_floating"})
+    SECTION(robot) { check_disagreement_detected(robot, make_dart_peer, 206); }
+}
+
 #else
 
 TEST_CASE("DART cross-validation", "[peers][dart]") {

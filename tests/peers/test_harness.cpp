@@ -5,8 +5,10 @@
 #include "tests/peers/support/reference_robot.hpp"
 
 #include <catch2/catch.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 using namespace recoverdyn;
@@ -82,4 +84,65 @@ TEST_CASE("generated kernels are cross-validated when present", "[peers][harness
                                        "the DynamicsEvaluator only");
   }
   SUCCEED();
+}
+
+namespace {
+
+// The reference robots the peers were measured with, next to the checkout (shared/reference).
+std::string peer_reference_path() { return std::string(RECOVERDYN_SOURCE_DIR) + "/../shared/reference/peer_models.yaml"; }
+
+Eigen::Vector3d vector3(const YAML::Node& n) { return {n[0].as<double>(), n[1].as<double>(), n[2].as<double>()}; }
+
+Eigen::Matrix3d tensor(const YAML::Node& n) {
+  Eigen::Matrix3d I;
+  I << n[0].as<double>(), n[3].as<double>(), n[4].as<double>(), n[3].as<double>(), n[1].as<double>(),
+      n[5].as<double>(), n[4].as<double>(), n[5].as<double>(), n[2].as<double>();
+  return I;
+}
+
+Eigen::Isometry3d placement(const YAML::Node& n) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = vector3(n["xyz"]);
+  const Eigen::Vector3d rpy = vector3(n["rpy"]);
+  t.linear() = rpy_matrix(rpy[0], rpy[1], rpy[2]);
+  return t;
+}
+
+// The peer model recoverdyn builds from robots/<name>.yaml is the reference robot `key`.
+void check_matches_reference(const YAML::Node& reference, const std::string& key, const std::string& name) {
+  INFO(name << " vs peer_models.yaml " << key);
+  const YAML::Node r = reference[key];
+  REQUIRE(r.IsDefined());
+  const PeerRobot& model = reference_robot(name).peer_model();
+  CHECK((model.gravity - vector3(r["gravity"])).norm() < 1e-15);
+  if (model.moving_base()) {
+    CHECK(std::abs(model.base.mass - r["base"]["mass"].as<double>()) < 1e-12);
+    CHECK((model.base.inertia - tensor(r["base"]["inertia"])).cwiseAbs().maxCoeff() < 1e-12);
+  }
+  REQUIRE(model.joint_count() == static_cast<int>(r["joints"].size()));
+  for (int k = 0; k < model.joint_count(); ++k) {
+    INFO("joint " << k + 1);
+    Eigen::Isometry3d expected = placement(r["joints"][k]);
+    if (k == 0) expected = placement(r["mount"]) * expected;
+    CHECK((model.links[k].placement.matrix() - expected.matrix()).cwiseAbs().maxCoeff() < 1e-15);
+    CHECK(model.links[k].axis.isApprox(Eigen::Vector3d::UnitZ()));
+    const YAML::Node link = r["links"][k];
+    CHECK(std::abs(model.links[k].body.mass - link["mass"].as<double>()) < 1e-12);
+    CHECK((model.links[k].body.com - vector3(link["com"])).norm() < 1e-15);
+    CHECK((model.links[k].body.inertia - tensor(link["inertia"])).cwiseAbs().maxCoeff() < 1e-15);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("peer models are the reference robots of shared/reference/peer_models.yaml", "[peers][harness]") {
+  if (!std::filesystem::exists(peer_reference_path())) {
+    WARN("SKIPPED: " << peer_reference_path() << " not found; robot data not checked against the peer reference");
+    return;
+  }
+  const YAML::Node reference = YAML::LoadFile(peer_reference_path());
+  check_matches_reference(reference, "R1f", "pd1991_free_floating");
+  check_matches_reference(reference, "R2", "iiwa7_fixed");
+  check_matches_reference(reference, "R3", "iiwa7_free_floating");
+  check_matches_reference(reference, "R3", "iiwa7_floating");
 }

@@ -15,6 +15,11 @@ TEST_CASE("KDL: pd1991_fixed_2link H and C qd", "[peers][kdl]") {
   check_agreement("pd1991_fixed_2link", make_kdl_peer, 302);
 }
 
+TEST_CASE("KDL: a 0.1 mm CM error is detected", "[peers][kdl][negative]") {
+  for (const char* robot : {"iiwa7_fixed", "pd1991_fixed_2link"})
+    SECTION(robot) { check_disagreement_detected(robot, make_kdl_peer, 303); }
+}
+
 #else
 
 TEST_CASE("KDL cross-validation", "[peers][kdl]") {

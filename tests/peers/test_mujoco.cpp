@@ -26,6 +26,11 @@ TEST_CASE("MuJoCo: iiwa7_floating full 13x13 H and bias", "[peers][mujoco]") {
   check_agreement("iiwa7_floating", make_mujoco_peer, 105);
 }
 
+TEST_CASE("MuJoCo: a 0.1 mm CM error is detected", "[peers][mujoco][negative]") {
+  for (const char* robot : {"iiwa7_fixed", "pd1991_fixed_2link", "pd1991_free_floating"})
+    SECTION(robot) { check_disagreement_detected(robot, make_mujoco_peer, 106); }
+}
+
 #else
 
 TEST_CASE("MuJoCo cross-validation", "[peers][mujoco]") {

@@ -188,6 +188,8 @@ AgreementReport compare_with_peer(const ReferenceRobot& robot, PeerEngine& peer,
         record_kernels(q_full, nu, H, bias);
         break;
       }
+      default:  // other base modes (e.g. attitude-controlled) have no peer counterpart here
+        throw std::logic_error(std::string("base mode ") + to_string(model.base_mode) + " is not cross-validated");
     }
   }
   return report;
