@@ -82,7 +82,8 @@ AnalysisModel build_analysis_model(const RobotDescription& robot, std::size_t ma
   const unsigned n = m.inertia_symbolic.rows();
   m.inertia = matrix(n, n);
   for (unsigned r = 0; r < n; ++r)
-    for (unsigned c = 0; c < n; ++c) m.inertia(r, c) = m.inertia_symbolic(r, c).subs(m.values);
+    for (unsigned c = 0; c < n; ++c)
+      m.inertia(r, c) = m.values.empty() ? m.inertia_symbolic(r, c) : m.inertia_symbolic(r, c).subs(m.values);
   if (!m.parameters.empty()) {
     auto inputs = coordinate_inputs(m.coordinates, m.parameters);
     bool small = true;

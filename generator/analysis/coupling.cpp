@@ -45,7 +45,7 @@ CouplingResult analyze_coupling(const AnalysisModel& model, const ExactZeroTeste
       r.vanishes = zero_set_of(*d.numerator, symbolic_numerator, model.coordinates);
     } else {
       r.vanishes.kind = ZeroSet::Kind::not_computed;
-      r.vanishes.equation = "not computed: expression too large";
+      r.vanishes.equation = "not computed: expression too large to canonicalise (coupling decided by " + d.method + ")";
     }
     return r;
   }

@@ -1,6 +1,7 @@
 #include "generator/analysis/exact_zero.hpp"
 
 #include "generator/analysis/analysis_model.hpp"
+#include "generator/analysis/modular_torus.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 #include "generator/symbolic/torus_identity.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
@@ -20,7 +21,14 @@ std::size_t ExactZeroTester::nodes(const std::vector<ex>& expressions) const {
   return tape.size() - inputs.size();
 }
 
-bool ExactZeroTester::small_enough(const ex& e) const { return nodes({e}) <= max_nodes_; }
+bool ExactZeroTester::small_enough(const ex& e) const {
+  // Expansion cost grows with the number of angles a chain entry runs through (rotations that
+  // cancel only after reduction), not just with the DAG size.
+  int angles = 0;
+  for (const auto& c : coordinates_)
+    if (c.trigonometric() && (e.has(c.c) || e.has(c.s))) ++angles;
+  return angles <= max_angles_ && nodes({e}) <= max_nodes_;
+}
 
 ZeroDecision ExactZeroTester::decide(const ex& e) const {
   if (small_enough(e)) {
@@ -36,10 +44,10 @@ ZeroDecision ExactZeroTester::decide(const ex& e) const {
 }
 
 ZeroDecision ExactZeroTester::decide_all(const std::vector<ex>& expressions) const {
-  std::size_t size = 0;
-  for (const auto& e : expressions) size += nodes({e});
+  bool small = true;
+  for (const auto& e : expressions) small = small && small_enough(e);
   ZeroDecision d;
-  if (size <= max_nodes_) {
+  if (small && nodes(expressions) <= 4 * max_nodes_) {
     TrigCanonicalizer canon(coordinates_);
     d.method = "canonical form";
     d.identically_zero = true;
@@ -50,7 +58,20 @@ ZeroDecision ExactZeroTester::decide_all(const std::vector<ex>& expressions) con
       }
     return d;
   }
-  // One point already certifies a nonzero expression; only a zero needs all k points.
+  // Modular evaluation first (fixed-size arithmetic); one point already certifies a nonzero
+  // expression, only a zero needs all k points. Rational evaluation when a constant is irrational.
+  auto modular = modular_torus_test(expressions, coordinates_, parameters_, 1);
+  if (modular) {
+    bool any = false;
+    for (bool nz : modular->nonzero) any = any || nz;
+    if (!any) modular = modular_torus_test(expressions, coordinates_, parameters_, torus_points_);
+    any = false;
+    for (bool nz : modular->nonzero) any = any || nz;
+    d.identically_zero = !any;
+    d.method = "exact torus evaluation mod 2^61-1, " + std::to_string(modular->points) +
+               (modular->points == 1 ? " point" : " points");
+    return d;
+  }
   TorusIdentityResult r = torus_identity_test(expressions, coordinates_, parameters_, 1);
   if (r.identically_zero) r = torus_identity_test(expressions, coordinates_, parameters_, torus_points_);
   d.identically_zero = r.identically_zero;

@@ -2,7 +2,7 @@
 // Small expressions: the canonical form (TrigCanonicalizer, reduction modulo s^2 + c^2 - 1) -
 // its numerator is zero exactly when the expression is. Expressions too large to canonicalise
 // (spatial free-floating models): exact rational evaluation at random torus points
-// (torus_identity_test). One nonzero value certifies "not identically zero"; k zero values
+// (modular_torus_test, or torus_identity_test). One nonzero value certifies "not identically zero"; k zero values
 // leave a Schwartz-Zippel error bound. Never floating point.
 #pragma once
 
@@ -42,6 +42,7 @@ class ExactZeroTester {
   std::vector<GiNaC::symbol> parameters_;
   std::size_t max_nodes_;
   int torus_points_;
+  int max_angles_ = 4;
 };
 
 }  // namespace recoverdyn::analysis

@@ -37,7 +37,7 @@ std::vector<int> resolve(const AnalysisModel& model, const std::vector<std::stri
                                    "(paper 1 eqs. A2-A4) and it has no actuators to fail");
         throw AnalysisInputError("--failed " + n + ": not a base coordinate of this " +
                                  std::string(model.robot->geometry == Geometry::planar ? "planar" : "spatial") +
-                                 " floating base (its coordinates: " + known.front() + "...)");
+                                 " floating base (its coordinates: " + joined(known) + ")");
       }
       throw AnalysisInputError("--failed " + n + ": " + model.robot->name + " has no coordinate '" + n +
                                "' (its coordinates: " + joined(known) + ")");

@@ -28,7 +28,7 @@ IgnorabilityResult analyze_ignorability(const AnalysisModel& model, const ExactZ
     for (unsigned b = a; b < n; ++b) {
       ex e = d_dq(model.inertia_symbolic(a, b));
       symbolic.push_back(e);
-      valued.push_back(e.subs(model.values));
+      valued.push_back(model.values.empty() ? e : e.subs(model.values));
       names.push_back("dh_" + model.coordinates[a].name + model.coordinates[b].name + "/d" + q.name);
     }
   ZeroDecision all = tester.decide_all(valued);
