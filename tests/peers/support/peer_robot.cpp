@@ -65,6 +65,10 @@ PeerRobot peer_robot_from_description(const RobotDescription& robot) {
   const Eigen::Isometry3d mount = transform(robot.mount, defaults);
   for (std::size_t k = 0; k < robot.links.size(); ++k) {
     const LinkDescription& link = robot.links[k];
+    // Flexible joints (paper 2: motor rotors and joint springs) have no counterpart in these
+    // rigid peer models; refuse rather than compare a different system.
+    if (link.motor)
+      throw std::invalid_argument("peer models: link '" + link.name + "' has a flexible-joint motor; only rigid chains are built");
     if (link.joint_type != JointType::revolute)
       throw std::invalid_argument("peer models: only revolute joints are built (link '" + link.name + "')");
     PeerLink p;
