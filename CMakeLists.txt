@@ -36,6 +36,9 @@ if(RECOVERDYN_WITH_GENERATOR)
   target_link_libraries(recoverdyn_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt
                         nlohmann_json::nlohmann_json Eigen3::Eigen)
   target_compile_options(recoverdyn_generator PRIVATE ${RECOVERDYN_WARNINGS})
+  # URDF import (generator/description/urdf_reader.cpp): urdfdom, Debian liburdfdom-dev.
+  pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+  target_link_libraries(recoverdyn_generator PUBLIC PkgConfig::URDFDOM)
 
   add_executable(recoverdyn generator/cli/main.cpp)
   target_link_libraries(recoverdyn PRIVATE recoverdyn_generator recoverdyn_runtime CLI11::CLI11)

@@ -10,6 +10,8 @@ packages=(
   libboost-dev                       # Boost.Odeint integrators
   gnuplot-nox                        # figures
   libbenchmark-dev                   # bench/
+  liburdfdom-dev                     # URDF import (generator/description/urdf_reader.cpp)
+  clang-14 libclang-rt-14-dev        # libFuzzer harnesses and sanitizer runtimes (fuzz/)
 )
 if [[ "${RECOVERDYN_WITH_PEERS:-1}" == 1 ]]; then
   packages+=(libmujoco-dev libdart-dev liborocos-kdl-dev liburdfdom-dev)

@@ -40,5 +40,7 @@ void register_plot(CLI::App& app, CommandRunner& run);
 void register_analyze(CLI::App& app, CommandRunner& run);
 void register_generate(CLI::App& app, CommandRunner& run);
 void register_tune(CLI::App& app, CommandRunner& run);
+void register_import(CLI::App& app, CommandRunner& run);
+void register_export(CLI::App& app, CommandRunner& run);
 
 }  // namespace recoverdyn::cli

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   cli::register_analyze(app, run);
   cli::register_generate(app, run);
   cli::register_tune(app, run);
+  cli::register_import(app, run);
+  cli::register_export(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

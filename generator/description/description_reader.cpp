@@ -1,7 +1,10 @@
 #include "generator/description/description_reader.hpp"
 
 #include "generator/description/description_error.hpp"
+#include "generator/description/dh_parameters.hpp"
 #include "generator/description/exact_number.hpp"
+#include "generator/description/overlay.hpp"
+#include "generator/description/urdf_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -21,11 +24,14 @@ class Reader {
   Reader(std::string file) : file_(std::move(file)) {}
 
   RobotDescription read(const std::string& text);
+  RobotDescription read_root(const YAML::Node& root);
 
  private:
   std::string file_;
   RobotDescription robot_;
   std::vector<Parameter> planar_r_;  // r_i of each planar link, for the next joint's placement
+  std::optional<DhConvention> dh_convention_;  // links given as a DH table (dh_parameters.hpp)
+  std::vector<DhRow> dh_rows_;
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& why) const {
     int line = node.IsDefined() ? static_cast<int>(node.Mark().line) + 1 : 0;
@@ -56,6 +62,11 @@ class Reader {
   MotorDescription read_motor(const YAML::Node& node, const std::string& field, bool planar) const;
   void read_links(const YAML::Node& node);
   JointPlacement read_placement(const YAML::Node& node, const std::string& field, bool planar) const;
+  // Optional hooks of spatial links: DH-table rows, link-origin inertial parameters, drive data.
+  void read_dh_row(const YAML::Node& node, const std::string& field, LinkDescription& link);
+  void read_link_origin_inertial(const YAML::Node& node, const std::string& field, InertialData& in) const;
+  void read_drive_and_load(const YAML::Node& node, const std::string& field, LinkDescription& link) const;
+  void apply_dh_table();
 };
 
 
@@ -271,6 +282,105 @@ MotorDescription Reader::read_motor(const YAML::Node& node, const std::string& f
   return m;
 }
 
+// A DH-table row (dh_parameters.hpp). The joint variable's column holds its name (theta: q1, or
+// r: q3 / d: q3 for a prismatic joint), or {joint: q1, offset: -pi/2}; the other columns are
+// numbers or design symbols. Angles must be numbers.
+void Reader::read_dh_row(const YAML::Node& node, const std::string& field, LinkDescription& link) {
+  if (!dh_convention_) fail(node, field, "a DH-table link needs the top-level dh_convention: standard | modified");
+  bool modified = *dh_convention_ == DhConvention::modified;
+  const char* x_key = modified ? "d" : "a";
+  const char* z_key = modified ? "r" : "d";
+  check_keys(node, field, modified ? std::set<std::string>{"alpha", "d", "theta", "r"} : std::set<std::string>{"theta", "d", "a", "alpha"});
+  DhRow row;
+  int variables = 0;
+  // Reads one column; returns true when it is the joint variable.
+  auto column = [&](const char* key, Parameter& out, bool angle) {
+    YAML::Node v = require(node, field, key);
+    std::string f = field + "." + key;
+    bool is_variable = false;
+    std::optional<std::string> name;
+    if (v.IsScalar() && !parse_exact_number(v.Scalar())) name = identifier(v, f);
+    if (v.IsMap() && v["joint"].IsDefined()) {
+      check_keys(v, f, {"joint", "offset"});
+      name = identifier(v["joint"], f + ".joint");
+    }
+    if (name) {
+      is_variable = true;
+      ++variables;
+      link.joint_name = *name;
+      out = (v.IsMap() && v["offset"].IsDefined()) ? parameter(v["offset"], f + ".offset") : constant(0);
+    } else {
+      out = parameter(v, f);
+    }
+    if (angle) {
+      if (out.symbol) fail(v, f, "DH angles must be numbers, not design symbols");
+      out = constant(snap_angle_to_pi_multiple(out.value));
+    }
+    return is_variable;
+  };
+  column("alpha", row.alpha, true);
+  column(x_key, row.along_x, false);
+  bool revolute = column("theta", row.theta, true);
+  bool prismatic = column(z_key, row.along_z, false);
+  if (variables != 1 || (!revolute && !prismatic))
+    fail(node, field, std::string("exactly one column names the joint variable: theta (revolute) or ") + z_key + " (prismatic)");
+  row.type = revolute ? JointType::revolute : JointType::prismatic;
+  link.joint_type = row.type;
+  dh_rows_.push_back(row);
+}
+
+// Khalil's link-origin inertial parameters {XX, XY, XZ, YY, YZ, ZZ, MX, MY, MZ, M}: the tensor
+// about the frame origin and the first moments; converted to CM form (parallel-axis theorem).
+void Reader::read_link_origin_inertial(const YAML::Node& node, const std::string& field, InertialData& in) const {
+  check_keys(node, field, {"XX", "XY", "XZ", "YY", "YZ", "ZZ", "MX", "MY", "MZ", "M"});
+  auto get = [&](const char* key) { return parameter(require(node, field, key), field + "." + key); };
+  std::array<Parameter, 6> at_origin{get("XX"), get("XY"), get("XZ"), get("YY"), get("YZ"), get("ZZ")};
+  Vector3P moments{get("MX"), get("MY"), get("MZ")};
+  Parameter mass = get("M");
+  check_mass(mass, node["M"], field + ".M", false);
+  in = inertial_from_link_origin(at_origin, moments, mass, robot_.default_substitution());
+  check_spatial_inertia(in.inertia, node, field + " (inertia about the CM)");
+}
+
+void Reader::read_drive_and_load(const YAML::Node& node, const std::string& field, LinkDescription& link) const {
+  auto nonnegative = [&](const YAML::Node& v, const std::string& f) {
+    Parameter p = parameter(v, f);
+    if (GiNaC::ex_to<numeric>(GiNaC::evalf(value_of(p))) < 0) fail(v, f, "must not be negative");
+    return p;
+  };
+  if (YAML::Node v = node["rotor_inertia"]; v.IsDefined()) link.rotor_inertia = nonnegative(v, field + ".rotor_inertia");
+  if (YAML::Node v = node["friction"]; v.IsDefined()) {
+    check_keys(v, field + ".friction", {"viscous", "coulomb"});
+    if (v["viscous"].IsDefined()) link.viscous_friction = nonnegative(v["viscous"], field + ".friction.viscous");
+    if (v["coulomb"].IsDefined()) link.coulomb_friction = nonnegative(v["coulomb"], field + ".friction.coulomb");
+  }
+  if (YAML::Node v = node["external_wrench"]; v.IsDefined()) {
+    if (!v.IsSequence() || v.size() != 6) fail(v, field + ".external_wrench", "expected [fx, fy, fz, mx, my, mz]");
+    std::array<Parameter, 6> w;
+    for (int k = 0; k < 6; ++k) w[k] = parameter(v[k], field + ".external_wrench[" + std::to_string(k) + "]");
+    link.external_wrench = w;
+  }
+}
+
+// Joint placements from the DH rows; a standard table's inertial data and tool point are written
+// in the DH frames D_i and move to the link frames L_i (dh_parameters.hpp).
+void Reader::apply_dh_table() {
+  if (!dh_convention_) return;
+  if (dh_rows_.size() != robot_.links.size()) fail_line(0, "links", "either every link is a DH-table row (dh: ...) or none is");
+  GiNaC::exmap defaults = robot_.default_substitution();
+  for (std::size_t i = 0; i < dh_rows_.size(); ++i) {
+    LinkDescription& link = robot_.links[i];
+    if (*dh_convention_ == DhConvention::modified) {
+      link.placement = modified_dh_placement(dh_rows_[i]);
+      continue;
+    }
+    link.placement = standard_dh_placement(i == 0 ? nullptr : &dh_rows_[i - 1], dh_rows_[i]);
+    FrameOffset offset = standard_dh_frame_offset(dh_rows_[i]);
+    link.inertial = inertial_to_link_frame(link.inertial, offset, defaults);
+    if (i + 1 == dh_rows_.size()) robot_.tip = point_to_link_frame(robot_.tip, offset, defaults);
+  }
+}
+
 void Reader::read_links(const YAML::Node& links) {
   bool planar = robot_.geometry == Geometry::planar;
   if (!links.IsDefined() || links.IsNull()) fail_line(0, "links", "missing required field 'links'");
@@ -288,9 +398,11 @@ void Reader::read_links(const YAML::Node& links) {
           fail(node[key], f + "." + key, std::string("3-D data in a planar description (planar links use l, r, m, I; '") + key + "' belongs to geometry: spatial)");
       if (node["I"].IsSequence())
         fail(node["I"], f + ".I", "3-D data in a planar description: I is the scalar inertia about the z axis");
-      check_keys(node, f, {"name", "joint", "l", "r", "m", "I", "actuated", "motor"});
+      check_keys(node, f, {"name", "joint", "l", "r", "m", "I", "actuated", "motor", "rotor_inertia", "friction", "external_wrench"});
     }
-    else check_keys(node, f, {"name", "joint", "mass", "com", "inertia", "actuated", "motor"});
+    else check_keys(node, f, {"name", "joint", "mass", "com", "inertia", "actuated", "motor", "dh", "inertial_at_origin",
+                              "rotor_inertia", "friction", "external_wrench"});
+    read_drive_and_load(node, f, link);
     if (YAML::Node motor = node["motor"]; motor.IsDefined()) link.motor = read_motor(motor, f + ".motor", planar);
     link.name = node["name"].IsDefined() ? identifier(node["name"], f + ".name") : "link" + std::to_string(i + 1);
     // joint: "q1" or {name, type, xyz, rpy, axis}
@@ -349,9 +461,24 @@ void Reader::read_links(const YAML::Node& links) {
       }
       planar_r_.push_back(r);
       if (node["actuated"].IsDefined()) link.actuated = node["actuated"].as<bool>();
+      read_drive_and_load(node, f, link);
       robot_.links.push_back(link);
       continue;
     }
+    if (YAML::Node dh = node["dh"]; dh.IsDefined()) {
+      if (joint.IsDefined()) fail(joint, f + ".joint", "a DH link names its joint variable in the table (theta: q1, or r: q1 / d: q1 for a prismatic joint)");
+      names.erase(link.joint_name);  // the default name q<i> inserted above
+      read_dh_row(dh, f + ".dh", link);
+      if (!names.insert(link.joint_name).second) fail(dh, f + ".dh", "joint name '" + link.joint_name + "' is used twice");
+      if (base_names.count(link.joint_name)) fail(dh, f + ".dh", "'" + link.joint_name + "' is reserved for base coordinates");
+    } else if (dh_convention_) {
+      fail(node, f + ".dh", "either every link is a DH-table row (dh: ...) or none is");
+    }
+    if (YAML::Node origin = node["inertial_at_origin"]; origin.IsDefined()) {
+      for (const char* key : {"mass", "com", "inertia"})
+        if (node[key].IsDefined()) fail(node[key], f + "." + key, "give either mass/com/inertia or inertial_at_origin, not both");
+      read_link_origin_inertial(origin, f + ".inertial_at_origin", in);
+    } else {
     in.mass = parameter(require(node, f, "mass"), f + ".mass");
     check_mass(in.mass, node["mass"], f + ".mass", true);
     in.com = vector3(require(node, f, "com"), f + ".com");
@@ -359,6 +486,7 @@ void Reader::read_links(const YAML::Node& links) {
     if (!inertia.IsSequence() || inertia.size() != 6) fail(inertia, f + ".inertia", "expected [ixx, iyy, izz, ixy, ixz, iyz]");
     for (int k = 0; k < 6; ++k) in.inertia[k] = parameter(inertia[k], f + ".inertia[" + std::to_string(k) + "]");
     check_spatial_inertia(in.inertia, inertia, f + ".inertia");
+    }
     if (node["actuated"].IsDefined()) link.actuated = node["actuated"].as<bool>();
     robot_.links.push_back(link);
   }
@@ -371,8 +499,12 @@ RobotDescription Reader::read(const std::string& text) {
   } catch (const YAML::Exception& e) {
     fail_line(e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
   }
+  return read_root(root);
+}
+
+RobotDescription Reader::read_root(const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) fail_line(0, "", "the file is empty");
-  check_keys(root, "", {"robot", "description", "geometry", "base", "mount", "links", "gravity", "end_effector", "motor_model"});
+  check_keys(root, "", {"robot", "description", "geometry", "base", "mount", "links", "gravity", "end_effector", "motor_model", "dh_convention"});
   robot_.source_file = file_;
   robot_.name = identifier(require(root, "", "robot"), "robot");
   if (root["description"].IsDefined()) robot_.description = root["description"].as<std::string>();
@@ -387,6 +519,13 @@ RobotDescription Reader::read(const std::string& text) {
   if (root["mount"].IsDefined()) {
     if (planar) fail(root["mount"], "mount", "a planar description places joint 1 with base.r0, not mount");
     robot_.mount = read_placement(root["mount"], "mount", false);
+  }
+  if (YAML::Node convention = root["dh_convention"]; convention.IsDefined()) {
+    if (planar) fail(convention, "dh_convention", "DH tables describe spatial chains (geometry: spatial)");
+    std::string c = convention.IsScalar() ? convention.Scalar() : "";
+    if (c == "standard") dh_convention_ = DhConvention::standard;
+    else if (c == "modified" || c == "khalil") dh_convention_ = DhConvention::modified;
+    else fail(convention, "dh_convention", "unknown DH convention '" + c + "' (expected standard or modified)");
   }
   read_links(require(root, "", "links"));  // a missing chain too
   for (std::size_t i = 1; i < robot_.links.size(); ++i)
@@ -409,10 +548,21 @@ RobotDescription Reader::read(const std::string& text) {
     check_keys(t, "end_effector", {"xyz"});
     robot_.tip = vector3(require(t, "end_effector", "xyz"), "end_effector.xyz");
   }
+  apply_dh_table();
   if (YAML::Node g = root["gravity"]; g.IsDefined()) {
     if (planar) {
       if (!g.IsSequence() || g.size() != 2) fail(g, "gravity", planar ? "a planar gravity is [gx, gy]" : "");
       robot_.gravity = Vector3P{parameter(g[0], "gravity[0]"), parameter(g[1], "gravity[1]"), constant(0)};
+    } else if (g.IsMap()) {
+      // {direction: unit vector, magnitude: g}: a symbolic magnitude along a fixed direction,
+      // e.g. Khalil's G3 along -z0.
+      check_keys(g, "gravity", {"direction", "magnitude"});
+      std::array<ex, 3> d = axis(require(g, "gravity", "direction"), "gravity.direction", false);
+      Parameter m = parameter(require(g, "gravity", "magnitude"), "gravity.magnitude");
+      Vector3P v;
+      for (int k = 0; k < 3; ++k)
+        v[k] = d[k] == 1 ? m : (d[k].is_zero() ? constant(0) : Parameter{d[k] * m.value, std::nullopt, d[k] * m.expr});
+      robot_.gravity = v;
     } else {
       robot_.gravity = vector3(g, "gravity");
     }
@@ -428,10 +578,17 @@ RobotDescription Reader::read(const std::string& text) {
 }  // namespace
 
 RobotDescription parse_robot_description(const std::string& yaml_text, const std::string& file_name) {
+  // An overlay (a YAML file with a top-level `urdf:` key) completes a URDF (overlay.hpp).
+  if (is_urdf_overlay(yaml_text)) return read_urdf_with_overlay_text(yaml_text, file_name);
   return Reader(file_name).read(yaml_text);
 }
 
+RobotDescription parse_robot_description_node(const YAML::Node& root, const std::string& file_name) {
+  return Reader(file_name).read_root(root);
+}
+
 RobotDescription read_robot_description(const std::string& path) {
+  if (is_urdf_path(path)) return read_urdf_description(path);  // urdf_reader.hpp
   std::ifstream in(path);
   if (!in) throw DescriptionError(path, 0, "", "cannot open the file");
   std::stringstream buffer;

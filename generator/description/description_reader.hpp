@@ -4,6 +4,8 @@
 
 #include "generator/description/robot_description.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 
 namespace recoverdyn {
@@ -11,5 +13,10 @@ namespace recoverdyn {
 RobotDescription read_robot_description(const std::string& path);
 RobotDescription parse_robot_description(const std::string& yaml_text,
                                          const std::string& file_name = "<string>");
+// The same for a YAML tree built in code (URDF import, overlays): nodes copied from a parsed file
+// keep their line numbers for messages; generated nodes have none.
+RobotDescription parse_robot_description_node(const YAML::Node& root, const std::string& file_name);
+// read_robot_description also accepts a .urdf file and an overlay YAML (a top-level `urdf:` key)
+// that completes one: generator/description/urdf_reader.hpp and overlay.hpp.
 
 }  // namespace recoverdyn

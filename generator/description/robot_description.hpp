@@ -76,6 +76,15 @@ struct LinkDescription {
   bool actuated = true;
   std::optional<MotorDescription> motor;  // flexible joint (paper 2)
   int line = 0;  // source line of the link entry, for messages
+  // Optional drive and load data (Khalil's SYMORO parameter set: IA_j, FV_j, FS_j, FX..CZ).
+  // The reader only stores them; the rigid-body derivation does not use them. See
+  // docs/description_format.md, "Drive and load data".
+  std::optional<Parameter> rotor_inertia;     // IA_j: rotor inertia reflected to the joint
+  std::optional<Parameter> viscous_friction;  // FV_j: tau_f = FV_j qd_j + FS_j sign(qd_j)
+  std::optional<Parameter> coulomb_friction;  // FS_j
+  // Wrench the environment exerts on the link, at the link frame origin, link-frame axes:
+  // [fx, fy, fz, mx, my, mz].
+  std::optional<std::array<Parameter, 6>> external_wrench;
 };
 
 struct BaseDescription {
