@@ -106,10 +106,13 @@ TEST_CASE("free-floating two-link arm: H* equals paper 1 eqs. (A2)-(A4) symbolic
   const ex H12 = d12 + d22 - D2 * (D1 + D2) / D;
   const ex H22 = d22 - D2 * D2 / D;
 
-  CHECK(canon.is_zero(d.inertia(0, 0) - H11));
-  CHECK(canon.is_zero(d.inertia(0, 1) - H12));
-  CHECK(canon.is_zero(d.inertia(1, 0) - H12));
-  CHECK(canon.is_zero(d.inertia(1, 1) - H22));
+  // Each SECTION reruns the code outside it; keep the (seconds-long) normal() forms inside.
+  SECTION("H*_11, H*_12 = H*_21, H*_22 of (A2)") {
+    CHECK(canon.is_zero(d.inertia(0, 0) - H11));
+    CHECK(canon.is_zero(d.inertia(0, 1) - H12));
+    CHECK(canon.is_zero(d.inertia(1, 0) - H12));
+    CHECK(canon.is_zero(d.inertia(1, 1) - H22));
+  }
 
   SECTION("A3a read literally (D = D1 + D2, no D0) is not the derived model") {
     CHECK_FALSE(canon.is_zero(d.inertia(1, 1) - (d22 - D2 * D2 / (D1 + D2))));
