@@ -314,7 +314,7 @@ void Reader::read_dh_row(const YAML::Node& node, const std::string& field, LinkD
     }
     if (angle) {
       if (out.symbol) fail(v, f, "DH angles must be numbers, not design symbols");
-      out = constant(snap_angle_to_pi_multiple(out.value));
+      out = constant(dh_angle(snap_angle_to_pi_multiple(out.value)));
     }
     return is_variable;
   };

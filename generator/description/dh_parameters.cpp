@@ -1,5 +1,6 @@
 #include "generator/description/dh_parameters.hpp"
 
+#include "generator/description/exact_text.hpp"
 #include "generator/model/kinematic_model.hpp"
 
 #include <cmath>
@@ -36,6 +37,14 @@ std::optional<ex> quarter_turn(double angle) {
 }
 
 }  // namespace
+
+ex dh_angle(const ex& angle) {
+  if (GiNaC::is_a<GiNaC::numeric>(angle)) return angle;
+  ex k = GiNaC::normal(angle / (GiNaC::Pi / 4));
+  if (GiNaC::is_a<GiNaC::numeric>(k) && GiNaC::ex_to<GiNaC::numeric>(k).is_integer()) return angle;
+  // The shortest decimal of the double (|error| < 1e-16 rad).
+  return *exact_decimal_of_double(to_double(angle));
+}
 
 Vector3P rpy_of_rx_rz(const ex& alpha, const ex& theta) {
   if (theta.is_zero()) return {constant(alpha), constant(0), constant(0)};

@@ -37,6 +37,10 @@ struct DhRow {
   Parameter along_z;
 };
 
+// An exact DH angle as the model's rotations take it: rationals and multiples of pi/4 stay;
+// other multiples of pi (pi/3) become a rational within 1e-16 rad.
+GiNaC::ex dh_angle(const GiNaC::ex& angle);
+
 // The rotation Rx(alpha) Rz(theta) as roll/pitch/yaw (R = Rz(yaw) Ry(pitch) Rx(roll)), exact when
 // the angles are multiples of pi/4 (and trivially whenever alpha or theta is 0).
 Vector3P rpy_of_rx_rz(const GiNaC::ex& alpha, const GiNaC::ex& theta);

@@ -120,7 +120,11 @@ UrdfExport Writer::run(const std::string& urdf_file_name) {
   }
   for (const LinkDescription& link : robot_.links) {
     const JointPlacement& p = link.placement;
-    urdf += fmt::format("  <joint name=\"{}\" type=\"{}\">\n", link.joint_name, to_string(link.joint_type));
+    // Revolute joints as "continuous" and prismatic ones with an empty <limit>: recoverdyn
+    // models no joint limits, and urdfdom requires limits on "revolute" and "prismatic".
+    bool revolute = link.joint_type == JointType::revolute;
+    urdf += fmt::format("  <joint name=\"{}\" type=\"{}\">\n", link.joint_name, revolute ? "continuous" : "prismatic");
+    if (!revolute) urdf += "    <limit lower=\"0\" upper=\"0\" effort=\"0\" velocity=\"0\"/>\n";
     urdf += fmt::format("    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n", parent, link.name);
     urdf += fmt::format("    <origin xyz=\"{}\" rpy=\"{}\"/>\n", triple(p.xyz), triple(p.rpy));
     urdf += fmt::format("    <axis xyz=\"{} {} {}\"/>\n", number(p.axis[0]), number(p.axis[1]), number(p.axis[2]));
