@@ -12,7 +12,10 @@ namespace recoverdyn::runtime {
 
 enum class KernelStatus { ok = 0, singular = 1 };
 
-enum class BaseKind { fixed, floating, free_floating };
+// attitude_controlled (paper 2 eq. 27, free-flying with reaction wheels): the base attitude theta0 is
+// the first coordinate, actuated by the wheel torque; linear momentum is eliminated (system CM
+// fixed), so base_cm_from_system_cm places the base, and there is no base_velocity map.
+enum class BaseKind { fixed, floating, free_floating, attitude_controlled };
 
 struct KernelTable {
   const char* name = nullptr;               // robot name (description's `robot`)
@@ -54,6 +57,20 @@ struct KernelTable {
   // as a check that is independent of base_velocity. nullptr: that monitor is not reported.
   int base_twist_dim = 0;
   void (*full_mass_matrix)(const double* q, double* H) = nullptr;
+
+  // Added for flexible joints (paper 2, issue 6). Coordinates are [base..., q, theta_m] and the
+  // equations of motion H Theta_dd + C Theta_d + spring_force + damping_force = N tau_motor
+  // (eqs. 19b, 21b, 23, 27). With these kernels present, forward_dynamics / inverse_dynamics
+  // include the spring and damper forces (the generated ones do), and `tau` there is the
+  // generalized force N tau_motor (+ the wheel torque on theta0 for attitude-controlled bases).
+  int motor_count = 0;                                             // columns of N
+  void (*spring_force)(const double* q, double* f) = nullptr;      // dV_el/dTheta (eq. 16a), dof
+  void (*damping_force)(const double* qd, double* f) = nullptr;    // dD/dTheta_dot (eq. 16b), dof
+  void (*motor_input)(double* N) = nullptr;                        // dof x motor_count (eq. 19c)
+  // Free-floating: the generalized Jacobian J* (3 x dof, base-frame components of the inertial
+  // end-effector velocity relative to the system CM, zero momentum). nullptr: the runtime takes
+  // finite differences of the inertial end-effector position.
+  void (*generalized_jacobian)(const double* q, double* J) = nullptr;
 };
 
 // Every generated robot linked into this binary.

@@ -19,6 +19,15 @@ RobotModel::RobotModel(const KernelTable& table) : table_(&table) {
     need(table.base_velocity != nullptr, "base_velocity (free-floating base)");
     need(table.base_cm_from_system_cm != nullptr, "base_cm_from_system_cm (free-floating base)");
   }
+  if (table.base == BaseKind::attitude_controlled) {
+    need(table.base_cm_from_system_cm != nullptr, "base_cm_from_system_cm (attitude-controlled base)");
+    need(table.coordinate_names != nullptr && table.dof > 0 && std::string(table.coordinate_names[0]) == "theta0",
+         "theta0 as its first coordinate (attitude-controlled base)");
+  }
+  if (table.motor_count > 0) {
+    need(table.spring_force && table.damping_force && table.motor_input, "spring_force, damping_force and motor_input (motors)");
+    need(2 * table.motor_count <= table.dof, "2 motor_count <= dof (coordinates q and theta_m)");
+  }
   for (int i = 0; i < table.dof; ++i) names_.emplace_back(table.coordinate_names[i]);
 }
 
@@ -56,7 +65,7 @@ std::optional<Vector> RobotModel::forward_dynamics(const Vector& q, const Vector
   // solves and detects the loss of definiteness.
   Eigen::LLT<Matrix> llt(mass_matrix(q));
   if (llt.info() != Eigen::Success) return std::nullopt;
-  qdd = llt.solve(tau - bias(q, qd) - gravity(q));
+  qdd = llt.solve(tau - bias(q, qd) - joint_forces(q, qd));
   return qdd;
 }
 
@@ -94,8 +103,57 @@ Eigen::Vector3d RobotModel::end_effector(const Vector& q) const {
 
 Eigen::Vector3d RobotModel::base_cm_from_system_cm(const Vector& q) const {
   Eigen::Vector3d r = Eigen::Vector3d::Zero();
-  if (free_floating()) table_->base_cm_from_system_cm(q.data(), r.data());
+  if ((free_floating() || attitude_controlled()) && table_->base_cm_from_system_cm)
+    table_->base_cm_from_system_cm(q.data(), r.data());
   return r;
+}
+
+Vector RobotModel::spring_force(const Vector& q) const {
+  Vector f = Vector::Zero(dof());
+  if (flexible()) table_->spring_force(q.data(), f.data());
+  return f;
+}
+
+Vector RobotModel::damping_force(const Vector& qd) const {
+  Vector f = Vector::Zero(dof());
+  if (flexible()) table_->damping_force(qd.data(), f.data());
+  return f;
+}
+
+Matrix RobotModel::motor_input() const {
+  Matrix N = Matrix::Zero(dof(), motor_count());
+  if (flexible()) table_->motor_input(N.data());
+  return N;
+}
+
+Vector RobotModel::joint_forces(const Vector& q, const Vector& qd) const {
+  Vector f = gravity(q);
+  if (flexible()) f += spring_force(q) + damping_force(qd);
+  return f;
+}
+
+Matrix RobotModel::generalized_jacobian(const Vector& q) const {
+  Matrix J = Matrix::Zero(3, dof());
+  if (!free_floating()) return J;
+  if (table_->generalized_jacobian) {
+    table_->generalized_jacobian(q.data(), J.data());
+    return J;
+  }
+  // Base-frame components of d/dt [R0 (p + r)] = w0 x (p + r) + d(p + r)/dq qd, column by column
+  // (qd = unit vector k): w0 from the momentum map, d(p + r)/dq_k by a central difference.
+  auto point = [&](const Vector& x) { return Eigen::Vector3d(end_effector(x) + base_cm_from_system_cm(x)); };
+  const Eigen::Vector3d p = point(q);
+  for (int k = 0; k < dof(); ++k) {
+    const double h = 1e-6 * (1.0 + std::abs(q[k]));
+    Vector plus = q, minus = q, unit = Vector::Zero(dof());
+    plus[k] += h;
+    minus[k] -= h;
+    unit[k] = 1.0;
+    const Eigen::Vector3d w0 = base_velocity(q, unit).angular;
+    const Eigen::Vector3d omega = planar() ? Eigen::Vector3d(0, 0, w0[0]) : w0;
+    J.col(k) = omega.cross(p) + (point(plus) - point(minus)) / (2 * h);
+  }
+  return J;
 }
 
 RobotModel::Momentum RobotModel::momentum(const Vector& q, const Vector& qd) const {

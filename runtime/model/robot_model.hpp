@@ -67,6 +67,25 @@ class RobotModel {
   };
   Momentum momentum(const Vector& q, const Vector& qd) const;
 
+  // ---- Flexible joints (paper 2) and attitude-controlled bases (eq. 27); added for issue 6.
+  bool attitude_controlled() const { return table_->base == BaseKind::attitude_controlled; }
+  // Motors on every joint: coordinates [base..., q (motor_count), theta_m (motor_count)].
+  bool flexible() const { return table_->motor_count > 0 && table_->spring_force && table_->damping_force && table_->motor_input; }
+  int motor_count() const { return flexible() ? table_->motor_count : 0; }
+  int first_link_coordinate() const { return dof() - 2 * motor_count(); }   // index of q1
+  int first_motor_coordinate() const { return dof() - motor_count(); }      // index of theta_m1
+  Vector spring_force(const Vector& q) const;    // dV_el/dTheta (eq. 16a); zero when rigid
+  Vector damping_force(const Vector& qd) const;  // dD/dTheta_dot (eq. 16b); zero when rigid
+  Matrix motor_input() const;                    // N (dof x motor_count), eq. (19c)
+  // Generalized forces besides inertia and bias: g + spring + damping (the forward dynamics
+  // solves H qdd = tau - bias - joint_forces).
+  Vector joint_forces(const Vector& q, const Vector& qd) const;
+  // Free-floating: J* (3 x dof), base-frame components of the inertial end-effector velocity
+  // relative to the (fixed) system CM per coordinate rate, at zero momentum. The kernel when the
+  // table has one, else central differences of R0 (p_ee + base_cm_from_system_cm) with the base
+  // rotation from base_velocity (exact in theta0, O(h^2) in q).
+  Matrix generalized_jacobian(const Vector& q) const;
+
  private:
   const KernelTable* table_;
   std::string name_;

@@ -118,6 +118,14 @@ class Reader {
   void read_controller(const YAML::Node& node);
   void read_pd(const YAML::Node& node);
   void read_recovery(const YAML::Node& node);
+  // Issue 6 (paper 2).
+  std::set<int> initial_given_;  // coordinates whose initial angle the file sets
+  std::set<int> initial_rate_given_;
+  void complete_flexible_initial_state();
+  Vector link_gains(const YAML::Node& node, const std::string& field) const;
+  void read_reference(const YAML::Node& node);
+  void read_motor_pid(const YAML::Node& node);
+  void read_feedback_linearization(const YAML::Node& node);
 };
 
 Scenario Reader::read(const std::string& source) {
@@ -139,6 +147,7 @@ Scenario Reader::read(const std::string& source) {
   s_.setup.q0 = Vector::Zero(model_->dof());
   s_.setup.qd0 = Vector::Zero(model_->dof());
   if (root["initial"].IsDefined()) read_initial(root["initial"]);
+  complete_flexible_initial_state();
   s_.setup.duration = positive(require(root, "", "duration"), "duration");
   s_.setup.output_period = positive(require(root, "", "output_period"), "output_period");
   if (s_.setup.output_period > s_.setup.duration)
@@ -237,6 +246,7 @@ void Reader::read_initial(const YAML::Node& node) {
     }
     int i = model_->index_of(coordinate_name);
     (rate ? s_.setup.qd0 : s_.setup.q0)[i] = angle_value(key, kv.second, field);
+    (rate ? initial_rate_given_ : initial_given_).insert(i);
   }
 }
 
@@ -247,7 +257,18 @@ void Reader::read_integrator(const YAML::Node& node) {
     const std::string m = text(node["method"], "integrator.method");
     if (m == "dopri5") st.method = IntegratorMethod::dormand_prince_5_4;
     else if (m == "rk4") st.method = IntegratorMethod::rk4_fixed;
-    else fail(node["method"], "integrator.method", "unknown method '" + m + "' (expected dopri5 or rk4)");
+    else if (m == "rosenbrock4") s_.setup.stiff.enabled = true;
+    else fail(node["method"], "integrator.method", "unknown method '" + m + "' (expected dopri5, rk4 or rosenbrock4)");
+  }
+  if (s_.setup.stiff.enabled) {
+    // Stiff closed loops (paper 2): odeint's rosenbrock4, finite-difference Jacobian.
+    StiffIntegratorSettings& stiff = s_.setup.stiff;
+    if (node["step"].IsDefined()) fail(node["step"], "integrator.step", "a fixed step belongs to method: rk4");
+    if (node["abs_tol"].IsDefined()) stiff.abs_tol = positive(node["abs_tol"], "integrator.abs_tol");
+    if (node["rel_tol"].IsDefined()) stiff.rel_tol = non_negative(node["rel_tol"], "integrator.rel_tol");
+    if (node["max_step"].IsDefined()) stiff.max_step = positive(node["max_step"], "integrator.max_step");
+    if (node["initial_step"].IsDefined()) stiff.initial_step = positive(node["initial_step"], "integrator.initial_step");
+    return;
   }
   if (node["abs_tol"].IsDefined()) st.abs_tol = positive(node["abs_tol"], "integrator.abs_tol");
   if (node["rel_tol"].IsDefined()) st.rel_tol = non_negative(node["rel_tol"], "integrator.rel_tol");
@@ -274,9 +295,145 @@ void Reader::read_controller(const YAML::Node& node) {
     read_pd(node);
   } else if (law == "recovery") {
     read_recovery(node);
+  } else if (law == "motor_pid") {
+    read_motor_pid(node);
+  } else if (law == "feedback_linearization") {
+    read_feedback_linearization(node);
   } else {
-    fail(node["law"], "controller.law", "unknown law '" + law + "' (expected none, pd (paper 1 eq. 23) or recovery (eq. 12))");
+    fail(node["law"], "controller.law", "unknown law '" + law + "' (expected none, pd (paper 1 eq. 23), recovery (eq. 12), "
+                                        "motor_pid (paper 2 eq. 34) or feedback_linearization (paper 2 eq. 45))");
   }
+}
+
+// Flexible joints: a motor angle (rate) the file does not give starts at its link's value, so
+// that the drive springs start undeflected.
+void Reader::complete_flexible_initial_state() {
+  if (!model_->flexible()) return;
+  for (int k = 0; k < model_->motor_count(); ++k) {
+    const int link = model_->first_link_coordinate() + k, motor = model_->first_motor_coordinate() + k;
+    if (!initial_given_.count(motor)) s_.setup.q0[motor] = s_.setup.q0[link];
+    if (!initial_rate_given_.count(motor)) s_.setup.qd0[motor] = s_.setup.qd0[link];
+  }
+}
+
+// One gain per link coordinate: a number for all, or a list in coordinate order.
+Vector Reader::link_gains(const YAML::Node& node, const std::string& field) const {
+  const int n = model_->motor_count();
+  Vector g(n);
+  if (node.IsScalar()) {
+    g.setConstant(non_negative(node, field));
+    return g;
+  }
+  if (!node.IsSequence() || static_cast<int>(node.size()) != n)
+    fail(node, field, fmt::format("expected a number or a list of {} gains (one per joint)", n));
+  for (int k = 0; k < n; ++k) g[k] = non_negative(node[static_cast<std::size_t>(k)], fmt::format("{}[{}]", field, k));
+  return g;
+}
+
+void Reader::read_reference(const YAML::Node& node) {
+  const std::string where = "controller.reference";
+  if (!node.IsMap()) fail(node, where, "expected a mapping with a `type` (quintic or circle)");
+  const std::string type = text(require(node, where, "type"), where + ".type");
+  ReferenceSpec& r = s_.reference;
+  const int n = model_->motor_count(), first = model_->first_link_coordinate();
+  if (type == "quintic") {
+    check_keys(node, where, {"type", "goal", "goal_deg", "start_time", "duration"});
+    r.kind = ReferenceSpec::Kind::quintic;
+    r.quintic.start = s_.setup.q0.segment(first, n);
+    r.quintic.goal = r.quintic.start;
+    const bool degrees = node["goal_deg"].IsDefined();
+    if (degrees == node["goal"].IsDefined()) fail(node, where, "give goal (rad) or goal_deg");
+    const YAML::Node goal = degrees ? node["goal_deg"] : node["goal"];
+    const std::string gfield = where + (degrees ? ".goal_deg" : ".goal");
+    if (!goal.IsMap()) fail(goal, gfield, "expected a mapping {q1: ..., q2: ...} over the link coordinates");
+    for (const auto& kv : goal) {
+      const std::string name = kv.first.as<std::string>();
+      const int i = coordinate(kv.first, gfield + "." + name, name);
+      if (i < first || i >= first + n) fail(kv.first, gfield + "." + name, "'" + name + "' is not a link coordinate");
+      r.quintic.goal[i - first] = number(kv.second, gfield + "." + name) * (degrees ? kDegree : 1.0);
+    }
+    if (node["start_time"].IsDefined()) r.quintic.profile.start_time = non_negative(node["start_time"], where + ".start_time");
+    r.quintic.profile.duration = positive(require(node, where, "duration"), where + ".duration");
+  } else if (type == "circle") {
+    check_keys(node, where, {"type", "centre", "radius", "start_angle", "start_angle_deg", "revolutions", "start_time",
+                             "duration", "path_gain", "start_on_path", "singular_threshold"});
+    if (!model_->free_floating() || !model_->planar())
+      fail(node["type"], where + ".type", "an end-effector circle needs a planar free-floating robot");
+    r.kind = ReferenceSpec::Kind::circle;
+    const YAML::Node c = require(node, where, "centre");
+    if (!c.IsSequence() || c.size() != 2) fail(c, where + ".centre", "expected [x, y] (m)");
+    r.circle.centre = Eigen::Vector2d(number(c[0], where + ".centre"), number(c[1], where + ".centre"));
+    r.circle.radius = positive(require(node, where, "radius"), where + ".radius");
+    if (node["start_angle"].IsDefined()) r.circle.start_angle = number(node["start_angle"], where + ".start_angle");
+    if (node["start_angle_deg"].IsDefined())
+      r.circle.start_angle = number(node["start_angle_deg"], where + ".start_angle_deg") * kDegree;
+    if (node["revolutions"].IsDefined()) r.circle.revolutions = number(node["revolutions"], where + ".revolutions");
+    if (node["start_time"].IsDefined()) r.circle.profile.start_time = non_negative(node["start_time"], where + ".start_time");
+    r.circle.profile.duration = positive(require(node, where, "duration"), where + ".duration");
+    if (node["path_gain"].IsDefined()) r.path_gain = non_negative(node["path_gain"], where + ".path_gain");
+    if (node["singular_threshold"].IsDefined())
+      r.singular_threshold = positive(node["singular_threshold"], where + ".singular_threshold");
+    r.theta0 = s_.setup.base_angle0;
+    bool on_path = true;
+    if (node["start_on_path"].IsDefined()) on_path = node["start_on_path"].as<bool>();
+    if (on_path) {
+      // The initial link angles are a guess: Newton puts the end effector on the circle's start.
+      FreeFloatingPathReference path(*model_, r.circle, r.theta0, r.path_gain, r.singular_threshold);
+      try {
+        const Vector start = path.start_configuration(s_.setup.q0);
+        for (int k = 0; k < n; ++k) {
+          s_.setup.q0[first + k] = start[first + k];
+          if (model_->flexible()) s_.setup.q0[model_->first_motor_coordinate() + k] = start[model_->first_motor_coordinate() + k];
+        }
+      } catch (const std::runtime_error& e) {
+        fail(node, where + ".start_on_path", e.what());
+      }
+    }
+  } else {
+    fail(node["type"], where + ".type", "unknown reference '" + type + "' (expected quintic or circle)");
+  }
+}
+
+void Reader::read_motor_pid(const YAML::Node& node) {
+  check_keys(node, "controller", {"law", "kp", "kd", "ki", "reference", "reaction_wheel"});
+  if (!model_->flexible()) fail(node["law"], "controller.law", "motor_pid (paper 2 eq. 34) needs motors on the joints");
+  s_.law = ControlLaw::motor_pid;
+  MotorPidGains& g = s_.motor_pid;
+  g.kp = link_gains(require(node, "controller", "kp"), "controller.kp");
+  g.kd = link_gains(require(node, "controller", "kd"), "controller.kd");
+  g.ki = link_gains(require(node, "controller", "ki"), "controller.ki");
+  read_reference(require(node, "controller", "reference"));
+  if (s_.reference.kind != ReferenceSpec::Kind::quintic)
+    fail(node["reference"], "controller.reference", "the motor PID follows a joint-space (quintic) reference");
+  if (YAML::Node w = node["reaction_wheel"]; w.IsDefined()) {
+    check_keys(w, "controller.reaction_wheel", {"kp", "kd", "ki", "set_point", "set_point_deg"});
+    if (!model_->attitude_controlled())
+      fail(w, "controller.reaction_wheel", "a reaction wheel (eq. 41b) needs base mode attitude-controlled");
+    ReactionWheelGains rw;
+    rw.kp = non_negative(require(w, "controller.reaction_wheel", "kp"), "controller.reaction_wheel.kp");
+    rw.kd = non_negative(require(w, "controller.reaction_wheel", "kd"), "controller.reaction_wheel.kd");
+    rw.ki = non_negative(require(w, "controller.reaction_wheel", "ki"), "controller.reaction_wheel.ki");
+    if (w["set_point"].IsDefined()) rw.set_point = number(w["set_point"], "controller.reaction_wheel.set_point");
+    if (w["set_point_deg"].IsDefined())
+      rw.set_point = number(w["set_point_deg"], "controller.reaction_wheel.set_point_deg") * kDegree;
+    g.reaction_wheel = rw;
+  }
+}
+
+void Reader::read_feedback_linearization(const YAML::Node& node) {
+  check_keys(node, "controller", {"law", "kp", "kd", "ki", "reference", "singular_threshold"});
+  if (!model_->flexible())
+    fail(node["law"], "controller.law", "feedback_linearization (paper 2 eq. 45) needs motors on the joints");
+  if (model_->first_link_coordinate() != 0)
+    fail(node["law"], "controller.law", "feedback_linearization (eq. 45) needs a fixed or free-floating base");
+  s_.law = ControlLaw::feedback_linearization;
+  FeedbackLinearizationGains& g = s_.feedback_linearization;
+  g.kp = link_gains(require(node, "controller", "kp"), "controller.kp");
+  g.kd = link_gains(require(node, "controller", "kd"), "controller.kd");
+  g.ki = link_gains(require(node, "controller", "ki"), "controller.ki");
+  if (node["singular_threshold"].IsDefined())
+    g.singular_threshold = positive(node["singular_threshold"], "controller.singular_threshold");
+  read_reference(require(node, "controller", "reference"));
 }
 
 void Reader::read_pd(const YAML::Node& node) {
@@ -398,6 +555,17 @@ std::unique_ptr<Controller> make_controller(const Scenario& scenario, const Robo
     case ControlLaw::none: return std::make_unique<ZeroTorqueController>(model.dof());
     case ControlLaw::pd: return std::make_unique<PdController>(model, scenario.pd_terms);
     case ControlLaw::recovery: return std::make_unique<RecoveryController>(model, scenario.recovery);
+    case ControlLaw::motor_pid:
+    case ControlLaw::feedback_linearization: {
+      std::shared_ptr<const LinkReference> reference;
+      const ReferenceSpec& r = scenario.reference;
+      if (r.kind == ReferenceSpec::Kind::circle)
+        reference = std::make_shared<FreeFloatingPathReference>(model, r.circle, r.theta0, r.path_gain, r.singular_threshold);
+      else
+        reference = std::make_shared<QuinticLinkReference>(r.quintic);
+      if (scenario.law == ControlLaw::motor_pid) return std::make_unique<MotorPidController>(model, scenario.motor_pid, reference);
+      return std::make_unique<FeedbackLinearizationController>(model, scenario.feedback_linearization, reference);
+    }
   }
   return nullptr;
 }

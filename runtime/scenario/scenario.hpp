@@ -4,6 +4,8 @@
 // the output period. Errors carry file, line and field like robot-description errors.
 #pragma once
 
+#include "runtime/control/feedback_linearization_controller.hpp"
+#include "runtime/control/motor_pid_controller.hpp"
 #include "runtime/control/pd_controller.hpp"
 #include "runtime/control/recovery_controller.hpp"
 #include "runtime/model/kernel_table.hpp"
@@ -33,7 +35,18 @@ class ScenarioError : public std::invalid_argument {
   std::string reason_;
 };
 
-enum class ControlLaw { none, pd, recovery };
+enum class ControlLaw { none, pd, recovery, motor_pid, feedback_linearization };
+
+// Paper 2 references (issue 6): a joint-space quintic (Example 1) or an end-effector circle on a
+// free-floating base (Example 2).
+struct ReferenceSpec {
+  enum class Kind { none, quintic, circle } kind = Kind::none;
+  JointQuintic quintic;      // link coordinates
+  CirclePath circle;
+  double theta0 = 0;         // circle: initial base attitude
+  double path_gain = 0;      // circle: k_path (1/s)
+  double singular_threshold = 1e-6;
+};
 
 struct Scenario {
   std::string file;         // the scenario file as given
@@ -46,6 +59,9 @@ struct Scenario {
   ControlLaw law = ControlLaw::none;
   std::vector<PdTerm> pd_terms;  // law == pd
   RecoveryGains recovery;        // law == recovery
+  MotorPidGains motor_pid;                             // law == motor_pid (paper 2 eqs. 34, 41b)
+  FeedbackLinearizationGains feedback_linearization;   // law == feedback_linearization (eq. 45)
+  ReferenceSpec reference;                             // paper 2 laws
   SimulationSetup setup;
 };
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -65,11 +66,17 @@ Simulator::Simulator(const RobotModel& model, const Controller& controller, Simu
     planar_floating_x_ = model_.index_of("x0");
     planar_floating_y_ = model_.index_of("y0");
     planar_floating_theta_ = model_.index_of("theta0");
+  } else if (model_.attitude_controlled()) {
+    if (!model_.planar())
+      throw std::invalid_argument("the simulator supports planar attitude-controlled bases only (theta0 a coordinate)");
+    attitude_coordinate_ = model_.index_of("theta0");
   }
+  stateful_ = dynamic_cast<const StatefulController*>(&controller_);
+  if (stateful_) controller_states_ = stateful_->state_size();
 }
 
 std::size_t Simulator::state_size() const {
-  return static_cast<std::size_t>(2 * model_.dof() + attitude_size_ + 1);
+  return controller_offset() + static_cast<std::size_t>(controller_states_);
 }
 
 std::vector<std::string> Simulator::column_names() const {
@@ -105,11 +112,20 @@ std::vector<std::string> Simulator::column_names() const {
     c.emplace_back("momentum_scale");
   }
   if (attitude_ == Attitude::quaternion) c.emplace_back("quaternion_norm_error");
+  // Flexible joints: the motor torques tau_m (N tau_m is tau_theta_m, eq. 19c).
+  for (int k = 1; k <= model_.motor_count(); ++k) c.push_back("motor_torque" + std::to_string(k));
+  if (stateful_)
+    for (const auto& name : stateful_->output_columns()) c.push_back(name);
   return c;
 }
 
 ControlResult Simulator::applied_torque(double t, const Vector& q, const Vector& qd, Vector& tau) const {
-  ControlResult status = controller_.compute(t, q, qd, tau);
+  if (stateful_) return applied_torque(t, q, qd, stateful_->initial_state(q, qd), tau);
+  return applied_torque(t, q, qd, Vector(), tau);
+}
+
+ControlResult Simulator::applied_torque(double t, const Vector& q, const Vector& qd, const Vector& z, Vector& tau) const {
+  ControlResult status = stateful_ ? stateful_->compute_with_state(t, q, qd, z, tau) : controller_.compute(t, q, qd, tau);
   if (tau.size() != model_.dof()) tau.conservativeResize(model_.dof());
   // A failed joint's actuator produces no torque at all (paper 1 eq. 2): exactly 0.
   for (int i : setup_.failed_joints) tau[i] = 0.0;
@@ -121,7 +137,8 @@ void Simulator::derivative(const OdeState& x, OdeState& dxdt, double t) const {
   Eigen::Map<const Vector> q(x.data(), n), qd(x.data() + n, n);
   dxdt.resize(x.size());
   Vector tau;
-  ControlResult status = applied_torque(t, q, qd, tau);
+  const Vector z = Eigen::Map<const Vector>(x.data() + controller_offset(), controller_states_);
+  ControlResult status = applied_torque(t, q, qd, z, tau);
   if (!status.ok) throw SimulationStop{fmt::format("t = {:.6g} s: {}", t, status.message)};
   std::optional<Vector> qdd = model_.forward_dynamics(q, qd, tau);
   if (!qdd || !qdd->allFinite())
@@ -146,7 +163,13 @@ void Simulator::derivative(const OdeState& x, OdeState& dxdt, double t) const {
       dxdt[a + 3] = 0.5 * (w * wz + qx * wy - qy * wx) + pull * qz;
     }
   }
-  dxdt[a + static_cast<std::size_t>(attitude_size_)] = tau.dot(qd);  // W = integral of the joint power
+  // W = integral of the joint power, less what the drive dampers dissipate (eq. 16b).
+  dxdt[a + static_cast<std::size_t>(attitude_size_)] = tau.dot(qd) - model_.damping_force(qd).dot(qd);
+  if (stateful_) {
+    Vector dz;
+    stateful_->state_derivative(t, q, qd, z, dz);
+    std::copy(dz.data(), dz.data() + controller_states_, dxdt.begin() + static_cast<std::ptrdiff_t>(controller_offset()));
+  }
 }
 
 std::vector<double> Simulator::sample(const OdeState& x, double t, double energy0) const {
@@ -173,6 +196,8 @@ std::vector<double> Simulator::sample(const OdeState& x, double t, double energy
     R0 = planar_rotation(q[planar_floating_theta_]);
     if (planar_floating_x_ >= 0) origin[0] = q[planar_floating_x_];
     if (planar_floating_y_ >= 0) origin[1] = q[planar_floating_y_];
+  } else if (attitude_coordinate_ >= 0) {
+    R0 = planar_rotation(q[attitude_coordinate_]);  // CM fixed at the origin (eq. 27)
   }
   row.insert(row.end(), qd.data(), qd.data() + n);
   BaseVelocity v = model_.base_velocity(q, qd);
@@ -181,7 +206,8 @@ std::vector<double> Simulator::sample(const OdeState& x, double t, double energy
     for (int k = 0; k < 3; ++k) row.push_back(v.angular[k]);
 
   Vector tau;
-  ControlResult status = applied_torque(t, q, qd, tau);
+  const Vector z = Eigen::Map<const Vector>(x.data() + controller_offset(), controller_states_);
+  ControlResult status = applied_torque(t, q, qd, z, tau);
   if (!status.ok) throw SimulationStop{fmt::format("t = {:.6g} s: {}", t, status.message)};
   row.insert(row.end(), tau.data(), tau.data() + n);
 
@@ -207,7 +233,7 @@ std::vector<double> Simulator::sample(const OdeState& x, double t, double energy
     const double h = 1e-5 / (1.0 + qd.lpNorm<Eigen::Infinity>() + std::sqrt(qdd->lpNorm<Eigen::Infinity>()));
     const double dTdt = (model_.kinetic_energy(q + h * qd, qd + h * *qdd) -
                          model_.kinetic_energy(q - h * qd, qd - h * *qdd)) / (2 * h);
-    power_balance = dTdt + model_.gravity(q).dot(qd) - tau.dot(qd);
+    power_balance = dTdt + model_.joint_forces(q, qd).dot(qd) - tau.dot(qd);  // + springs, dampers
   }
   row.push_back(power_balance);
   row.push_back(T + V - energy0 - x[a + static_cast<std::size_t>(attitude_size_)]);
@@ -222,6 +248,16 @@ std::vector<double> Simulator::sample(const OdeState& x, double t, double energy
     row.push_back(m.scale);
   }
   if (attitude_ == Attitude::quaternion) row.push_back(quaternion_norm - 1.0);
+  if (model_.motor_count() > 0) {
+    // tau_m from N tau_m = tau (least squares; exact for N = [0; n]).
+    const Matrix N = model_.motor_input();
+    const Vector motor = N.colPivHouseholderQr().solve(tau);
+    row.insert(row.end(), motor.data(), motor.data() + motor.size());
+  }
+  if (stateful_) {
+    const std::vector<double> extra = stateful_->outputs(t, q, qd, z);
+    row.insert(row.end(), extra.begin(), extra.end());
+  }
   return row;
 }
 
@@ -240,6 +276,10 @@ SimulationResult Simulator::run(const ProgressCallback& progress) const {
     x[a + 2] = setup_.base_attitude0.y();
     x[a + 3] = setup_.base_attitude0.z();
   }
+  if (stateful_) {
+    const Vector z0 = stateful_->initial_state(setup_.q0, setup_.qd0);
+    std::copy(z0.data(), z0.data() + controller_states_, x.begin() + static_cast<std::ptrdiff_t>(controller_offset()));
+  }
   const double energy0 = model_.kinetic_energy(setup_.q0, setup_.qd0) + model_.potential_energy(setup_.q0);
   const std::vector<double> times = sample_times(0.0, setup_.duration, setup_.output_period);
   auto rhs = [&](const OdeState& s, OdeState& d, double t) { derivative(s, d, t); };
@@ -250,8 +290,20 @@ SimulationResult Simulator::run(const ProgressCallback& progress) const {
     if (progress) progress(t, setup_.duration);
   };
   try {
-    IntegratorSettings settings = setup_.integrator;
-    result.rhs_evaluations = integrate_sampled(rhs, x, times, settings, observe);
+    const auto start = std::chrono::steady_clock::now();
+    struct Clock {  // wall time also when the run ends early
+      std::chrono::steady_clock::time_point start;
+      double& seconds;
+      ~Clock() { seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+    } clock{start, result.wall_seconds};
+    if (setup_.stiff.enabled) {
+      StiffStatistics stats = integrate_sampled_stiff(rhs, x, times, setup_.stiff, observe);
+      result.rhs_evaluations = stats.rhs_evaluations;
+      result.jacobian_evaluations = stats.jacobian_evaluations;
+    } else {
+      IntegratorSettings settings = setup_.integrator;
+      result.rhs_evaluations = integrate_sampled(rhs, x, times, settings, observe);
+    }
   } catch (const SimulationStop& stop) {
     result.completed = false;
     result.stop_reason = stop.reason;

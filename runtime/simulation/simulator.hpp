@@ -18,7 +18,9 @@
 #pragma once
 
 #include "runtime/control/controller.hpp"
+#include "runtime/control/stateful_controller.hpp"
 #include "runtime/integration/integrator.hpp"
+#include "runtime/integration/stiff_integrator.hpp"
 #include "runtime/model/robot_model.hpp"
 
 #include <Eigen/Geometry>
@@ -39,6 +41,8 @@ struct SimulationSetup {
   IntegratorSettings integrator;
   // Rate (1/s) at which a quaternion's norm error decays (constraint stabilisation).
   double quaternion_stabilization = 1.0;
+  // Issue 6: rosenbrock4 (stiff) instead of `integrator` when stiff.enabled.
+  StiffIntegratorSettings stiff;
 };
 
 struct SimulationResult {
@@ -47,6 +51,8 @@ struct SimulationResult {
   bool completed = true;
   std::string stop_reason;  // why the run ended early (controller singular, H singular, ...)
   std::size_t rhs_evaluations = 0;
+  std::size_t jacobian_evaluations = 0;  // rosenbrock4: step attempts (finite-difference Jacobians)
+  double wall_seconds = 0;               // integration wall time (for reports, never asserted)
   // Column index by name; throws std::out_of_range when absent.
   std::size_t column(const std::string& name) const;
   bool has_column(const std::string& name) const;
@@ -75,6 +81,13 @@ class Simulator {
   Attitude attitude_ = Attitude::none;
   int attitude_size_ = 0;
   int planar_floating_x_ = -1, planar_floating_y_ = -1, planar_floating_theta_ = -1;
+  // Issue 6: controller states (after the work integral) and flexible-joint / attitude-controlled
+  // outputs.
+  const StatefulController* stateful_ = nullptr;
+  int controller_states_ = 0;
+  int attitude_coordinate_ = -1;  // attitude-controlled base: index of theta0
+  std::size_t controller_offset() const { return static_cast<std::size_t>(2 * model_.dof() + attitude_size_ + 1); }
+  ControlResult applied_torque(double t, const Vector& q, const Vector& qd, const Vector& z, Vector& tau) const;
 
   std::size_t state_size() const;
   void derivative(const OdeState& x, OdeState& dxdt, double t) const;
