@@ -2,6 +2,7 @@
 
 #include "generator/codegen/cpp_writer.hpp"
 #include "generator/codegen/numeric_blocks.hpp"
+#include "generator/codegen/spatial_recursions.hpp"
 #include "generator/codegen/straight_line_program.hpp"
 #include "generator/symbolic/coordinates.hpp"
 #include "generator/symbolic/expression_tape.hpp"
@@ -127,8 +128,9 @@ class Builder {
   // A kernel whose body is one straight-line program (phase 0 only).
   KernelSpec tape_kernel(const std::string& name, const std::string& doc, std::vector<KernelArgument> args,
                          bool with_rates, const std::vector<ProgramOutput>& outs, const std::string& return_type = "void",
-                         const std::string& epilogue = "") {
-    StraightLineProgram program(inputs(with_rates), outs);
+                         const std::string& epilogue = "", const Bindings& bindings = {},
+                         const std::vector<ProgramInput>& extra = {}) {
+    StraightLineProgram program(inputs(with_rates, extra), outs, "t", bindings);
     KernelSpec k;
     k.name = name;
     k.doc = doc;
@@ -174,15 +176,47 @@ class Builder {
     throw std::logic_error("codegen: kernel " + name + " not built yet");
   }
 
+  // H (or the full floating-base H) and its derivatives along every coordinate, by forward-mode
+  // differentiation through the composite-rigid-body bindings: dH[k] at offset k * dim * dim.
+  void inertia_with_derivatives(const std::vector<ex>& base_twist, const std::string& H, const std::string& dH,
+                                std::vector<ProgramOutput>& outs, Bindings& bindings) const {
+    SpatialRecursions crba(d_.kinematics, base_twist);
+    matrix M = crba.inertia();
+    bindings = crba.bindings();
+    const unsigned dim = M.rows();
+    symmetric_outputs(outs, M, H);
+    std::vector<ex> upper;
+    for (unsigned i = 0; i < dim; ++i)
+      for (unsigned j = i; j < dim; ++j) upper.push_back(M(i, j));
+    const Bindings original = bindings;
+    for (int k = 0; k < n_; ++k) {
+      DifferentiatedBindings dk = differentiate_bindings(original, upper, d_.coordinates[k], fmt::format("d{}", k));
+      bindings.insert(bindings.end(), dk.bindings.begin(), dk.bindings.end());
+      matrix D(dim, dim);
+      std::size_t at = 0;
+      for (unsigned i = 0; i < dim; ++i)
+        for (unsigned j = i; j < dim; ++j) D(i, j) = D(j, i) = dk.outputs[at++];
+      symmetric_outputs(outs, D, dH, 0, k * static_cast<int>(dim * dim));
+    }
+  }
+
   std::vector<ex> generic_bias() const;
   void build_generic_dynamics();
   void build_free_floating_dynamics();
   void build_common();
   void build_failure_recovery();
 
+  std::vector<ex> rate_symbols() const {
+    std::vector<ex> r;
+    for (const auto& c : d_.coordinates) r.push_back(c.qd);
+    return r;
+  }
+  std::vector<ex> zeros() const { return std::vector<ex>(n_, ex(0)); }
+
   const SymbolicDynamics& d_;
   GenerateOptions o_;
   int n_;
+  bool fast_ = false;  // O(n) spatial recursions (CRBA / RNEA) instead of the Lagrangian DAGs
   bool has_gravity_ = false;
   std::vector<ProgramInput> trig_, positions_, rates_, parameters_;
   std::vector<int> trig_index_;
@@ -208,76 +242,141 @@ const char* kH = "joint-space inertia H(q), symmetric";
 
 void Builder::build_generic_dynamics() {
   std::vector<ProgramOutput> outs;
-  symmetric_outputs(outs, d_.inertia, "H");
-  result_.kernels.push_back(tape_kernel(
-      "mass_matrix", "Inertia matrix H(q) of H qdd + C qd (+ g) = tau (paper 1 eq. 1).",
-      {in("q", n_, 1, "coordinates"), out("H", n_, n_, kH), parameters()}, false, outs));
+  const std::string method = fast_ ? " Composite rigid body algorithm." : "";
+  {
+    SpatialRecursions crba(d_.kinematics);
+    symmetric_outputs(outs, fast_ ? crba.inertia() : d_.inertia, "H");
+    result_.kernels.push_back(tape_kernel(
+        "mass_matrix", "Inertia matrix H(q) of H qdd + C qd (+ g) = tau (paper 1 eq. 1)." + method,
+        {in("q", n_, 1, "coordinates"), out("H", n_, n_, kH), parameters()}, false, outs, "void", "",
+        fast_ ? crba.bindings() : Bindings{}));
+  }
+  std::vector<ex> bias;
+  {
+    SpatialRecursions rnea(d_.kinematics);
+    bias = fast_ ? rnea.newton_euler(rate_symbols(), zeros()) : generic_bias();
+    outs.clear();
+    vector_outputs(outs, bias, "b");
+    result_.kernels.push_back(tape_kernel(
+        "bias",
+        "Velocity-product vector b = C(q, qd) qd (paper 1 eq. 1)." +
+            std::string(fast_ ? " Recursive Newton-Euler with zero accelerations." : ""),
+        {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("b", n_, 1, "C(q, qd) qd"), parameters()}, true,
+        outs, "void", "", fast_ ? rnea.bindings() : Bindings{}));
+  }
 
-  std::vector<ex> bias = generic_bias();
-  outs.clear();
-  vector_outputs(outs, bias, "b");
-  result_.kernels.push_back(tape_kernel("bias", "Velocity-product vector b = C(q, qd) qd (paper 1 eq. 1).",
-                                        {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"),
-                                         out("b", n_, 1, "C(q, qd) qd"), parameters()},
-                                        true, outs));
-
-  outs.clear();
-  for (int i = 0; i < n_; ++i)
-    for (int j = 0; j < n_; ++j) outs.push_back({d_.velocity.coriolis(i, j), {fmt::format("C[{}]", i * n_ + j)}, 0});
-  result_.kernels.push_back(tape_kernel(
-      "coriolis_matrix",
-      "Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that "
-      "dH/dt - 2C is skew-symmetric" +
-          std::string(d_.quasi_velocity_base ? " (base rows include the Euler-Poincare terms)." : "."),
-      {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("C", n_, n_, "C(q, qd)"), parameters()}, true,
-      outs));
-
-  if (result_.christoffel) {
+  if (fast_) {
+    std::vector<ProgramOutput> douts;
+    Bindings bindings;
+    inertia_with_derivatives({}, "H", "dH", douts, bindings);
+    StraightLineProgram program(inputs(false), douts, "t", bindings);
+    KernelSpec helper;
+    helper.name = "inertia_derivatives";
+    helper.is_public = false;
+    helper.doc = "H and dH/dq_k for every k (at dH[k * dof * dof]), forward-mode through the composite rigid body "
+                 "algorithm.";
+    helper.args = {in("q", n_, 1, ""), out("H", n_, n_, ""), out("dH", n_ * n_, n_, ""), parameters()};
+    helper.count = program.count();
+    helper.body = trig_preamble({&program}, helper.count) + program.emit(0);
+    result_.helpers.push_back(helper);
+    result_.support_sources.push_back(christoffel_source());
+    KernelSpec k;
+    k.name = "coriolis_matrix";
+    k.doc = "Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that dH/dt - 2C "
+            "is skew-symmetric.";
+    k.args = {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("C", n_, n_, "C(q, qd)"), parameters()};
+    k.body = "  double H[dof * dof];\n  double dH[dof * dof * dof];\n  double gamma[dof * dof * dof];\n"
+             "  inertia_derivatives(q, H, dH, p);\n  christoffel_from_derivatives(dH, gamma);\n"
+             "  for (int ij = 0; ij < dof * dof; ++ij) {\n"
+             "    double t = 0.0;\n"
+             "    for (int k = 0; k < dof; ++k) t += gamma[ij * dof + k] * qd[k];\n"
+             "    C[ij] = t;\n"
+             "  }\n";
+    k.count = helper.count + christoffel_from_derivatives_count(n_) + coriolis_from_christoffel_count(n_);
+    result_.kernels.push_back(k);
+    if (result_.christoffel) {
+      KernelSpec g;
+      g.name = "christoffel";
+      g.doc = "Christoffel symbols of the first kind c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i) (paper 1 eq. "
+              "8, h_imk), at gamma[(i * dof + j) * dof + k].";
+      g.args = {in("q", n_, 1, "coordinates"), out("gamma", n_ * n_, n_, "c_ijk"), parameters()};
+      g.body = "  double H[dof * dof];\n  double dH[dof * dof * dof];\n  inertia_derivatives(q, H, dH, p);\n"
+               "  christoffel_from_derivatives(dH, gamma);\n";
+      g.count = helper.count + christoffel_from_derivatives_count(n_);
+      result_.kernels.push_back(g);
+    }
+  } else {
     outs.clear();
     for (int i = 0; i < n_; ++i)
-      for (int j = 0; j < n_; ++j)
-        for (int k = j; k < n_; ++k) {
-          ProgramOutput o{d_.velocity.christoffel[i][j][k], {fmt::format("gamma[{}]", (i * n_ + j) * n_ + k)}, 0};
-          if (k != j) o.targets.push_back(fmt::format("gamma[{}]", (i * n_ + k) * n_ + j));
-          outs.push_back(o);
-        }
+      for (int j = 0; j < n_; ++j) outs.push_back({d_.velocity.coriolis(i, j), {fmt::format("C[{}]", i * n_ + j)}, 0});
     result_.kernels.push_back(tape_kernel(
-        "christoffel",
-        "Christoffel symbols of the first kind c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i) (paper 1 eq. 8, "
-        "h_imk), at gamma[(i * dof + j) * dof + k].",
-        {in("q", n_, 1, "coordinates"), out("gamma", n_ * n_, n_, "c_ijk"), parameters()}, false, outs));
+        "coriolis_matrix",
+        "Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that "
+        "dH/dt - 2C is skew-symmetric" +
+            std::string(d_.quasi_velocity_base ? " (base rows include the Euler-Poincare terms)." : "."),
+        {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("C", n_, n_, "C(q, qd)"), parameters()}, true,
+        outs));
+
+    if (result_.christoffel) {
+      outs.clear();
+      for (int i = 0; i < n_; ++i)
+        for (int j = 0; j < n_; ++j)
+          for (int k = j; k < n_; ++k) {
+            ProgramOutput o{d_.velocity.christoffel[i][j][k], {fmt::format("gamma[{}]", (i * n_ + j) * n_ + k)}, 0};
+            if (k != j) o.targets.push_back(fmt::format("gamma[{}]", (i * n_ + k) * n_ + j));
+            outs.push_back(o);
+          }
+      result_.kernels.push_back(tape_kernel(
+          "christoffel",
+          "Christoffel symbols of the first kind c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i) (paper 1 eq. 8, "
+          "h_imk), at gamma[(i * dof + j) * dof + k].",
+          {in("q", n_, 1, "coordinates"), out("gamma", n_ * n_, n_, "c_ijk"), parameters()}, false, outs));
+    }
   }
 
   // Shared by forward/inverse dynamics and the failure-recovery kernels.
-  outs.clear();
-  symmetric_outputs(outs, d_.inertia, "H");
-  vector_outputs(outs, bias, "b");
-  KernelSpec both = tape_kernel("inertia_and_bias", "H(q) and b = C(q, qd) qd from one program (shared subexpressions).",
-                                {in("q", n_, 1, ""), in("qd", n_, 1, ""), out("H", n_, n_, ""), out("b", n_, 1, ""),
-                                 parameters()},
-                                true, outs);
-  both.is_public = false;
-  result_.helpers.push_back(both);
-
-  outs.clear();
-  outs.push_back({d_.kinetic_energy, {"energy"}, 0});
-  result_.kernels.push_back(tape_kernel("kinetic_energy", "Kinetic energy T = 1/2 qd^T H(q) qd.",
-                                        {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), parameters()},
-                                        true, outs, "double", "  return energy;\n"));
+  {
+    SpatialRecursions both_recursions(d_.kinematics);
+    outs.clear();
+    symmetric_outputs(outs, fast_ ? both_recursions.inertia() : d_.inertia, "H");
+    vector_outputs(outs, fast_ ? both_recursions.newton_euler(rate_symbols(), zeros()) : bias, "b");
+    KernelSpec both = tape_kernel(
+        "inertia_and_bias", "H(q) and b = C(q, qd) qd from one program (shared subexpressions).",
+        {in("q", n_, 1, ""), in("qd", n_, 1, ""), out("H", n_, n_, ""), out("b", n_, 1, ""), parameters()}, true,
+        outs, "void", "", fast_ ? both_recursions.bindings() : Bindings{});
+    both.is_public = false;
+    result_.helpers.push_back(both);
+  }
+  {
+    SpatialRecursions energy(d_.kinematics);
+    ex T = d_.kinetic_energy;
+    if (fast_) {
+      energy.newton_euler(rate_symbols(), zeros());
+      T = energy.kinetic_energy();
+    }
+    outs.clear();
+    outs.push_back({T, {"energy"}, 0});
+    result_.kernels.push_back(tape_kernel("kinetic_energy", "Kinetic energy T = 1/2 qd^T H(q) qd.",
+                                          {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), parameters()},
+                                          true, outs, "double", "  return energy;\n",
+                                          fast_ ? energy.bindings() : Bindings{}));
+  }
   // `energy` is a local: declare it in front of the assignments.
   auto& ke = result_.kernels.back();
   ke.body = "  double energy = 0.0;\n" + ke.body;
 
+  SpatialRecursions crba(d_.kinematics);
+  const matrix H = fast_ ? crba.inertia() : d_.inertia;
   outs.clear();
   for (int i = 0; i < n_; ++i) {
     ex pi = 0;
-    for (int j = 0; j < n_; ++j) pi += d_.inertia(i, j) * d_.coordinates[j].qd;
+    for (int j = 0; j < n_; ++j) pi += H(i, j) * d_.coordinates[j].qd;
     outs.push_back({pi, {fmt::format("momentum_vector[{}]", i)}, 0});
   }
   result_.kernels.push_back(tape_kernel("momentum", "Generalized momentum dT/dqd = H(q) qd.",
                                         {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"),
                                          out("momentum_vector", n_, 1, "H qd"), parameters()},
-                                        true, outs));
+                                        true, outs, "void", "", fast_ ? crba.bindings() : Bindings{}));
 }
 
 void Builder::build_free_floating_dynamics() {
@@ -287,15 +386,25 @@ void Builder::build_free_floating_dynamics() {
   const bool planar = d_.kinematics.geometry == Geometry::planar;
   result_.base_dim = nb;
   const matrix& Hf = blocks.full;
+  std::vector<ProgramInput> twist;
+  std::vector<ex> nu;
+  for (int r = 0; r < nb; ++r) {
+    symbol s(fmt::format("nu_b{}", r));
+    twist.push_back({s, fmt::format("nu[{}]", r), true});
+    nu.push_back(s);
+  }
+  std::vector<ex> base_twist(nu.begin(), nu.end());
 
   std::vector<ProgramOutput> outs;
-  symmetric_outputs(outs, Hf, "Hf");
+  SpatialRecursions crba(d_.kinematics, base_twist);
+  symmetric_outputs(outs, fast_ ? crba.inertia() : Hf, "Hf");
   result_.kernels.push_back(tape_kernel(
       "full_mass_matrix",
       std::string("Floating-base inertia before the base is eliminated: base twist first (") +
           (planar ? "vx, vy, w" : "v(3), w(3)") +
           "; base-CM velocity and base angular velocity in the base frame), then the joints.",
-      {in("q", n_, 1, "coordinates"), out("Hf", full, full, "full inertia, symmetric"), parameters()}, false, outs));
+      {in("q", n_, 1, "coordinates"), out("Hf", full, full, "full inertia, symmetric"), parameters()}, false, outs,
+      "void", "", fast_ ? crba.bindings() : Bindings{}));
   const OperationCount full_count = result_.kernels.back().count;
 
   {
@@ -310,50 +419,50 @@ void Builder::build_free_floating_dynamics() {
     result_.kernels.push_back(k);
   }
 
-  // Full bias in quasi-velocity form nu = (nu_b, qd): c = Hdot nu - dT/dq (joint rows) plus the
-  // Euler-Poincare terms of the base rows (force w x p_v, torque w x p_w + v x p_v, p = Hf nu).
-  std::vector<ProgramInput> twist;
-  std::vector<ex> nu;
-  for (int r = 0; r < nb; ++r) {
-    symbol s(fmt::format("nu_b{}", r));
-    twist.push_back({s, fmt::format("nu[{}]", r), true});
-    nu.push_back(s);
-  }
-  for (int j = 0; j < n_; ++j) nu.push_back(d_.coordinates[j].qd);
-  MomentumDerivatives m = momentum_derivatives(Hf, nu, d_.coordinates);
   std::vector<ex> c(full);
-  for (int i = 0; i < full; ++i) {
-    ex hdot_nu = 0;
-    for (int k = 0; k < n_; ++k) hdot_nu += m.by_coordinate[i][k] * d_.coordinates[k].qd;
-    c[i] = hdot_nu;
-  }
-  for (int k = 0; k < n_; ++k) {
-    ex dT = 0;
-    for (int i = 0; i < full; ++i) dT += nu[i] * m.by_coordinate[i][k];
-    c[nb + k] -= dT / 2;
-  }
-  const std::vector<ex>& p = m.momentum;
-  if (planar) {  // nu_b = (vx, vy, w)
-    c[0] += -nu[2] * p[1];
-    c[1] += nu[2] * p[0];
-    c[2] += nu[0] * p[1] - nu[1] * p[0];
-  } else {  // nu_b = (v, w)
-    auto cross = [](const ex a[3], const ex b[3], int r) {
-      return a[(r + 1) % 3] * b[(r + 2) % 3] - a[(r + 2) % 3] * b[(r + 1) % 3];
-    };
-    const ex v[3] = {nu[0], nu[1], nu[2]}, w[3] = {nu[3], nu[4], nu[5]};
-    const ex pv[3] = {p[0], p[1], p[2]}, pw[3] = {p[3], p[4], p[5]};
-    for (int r = 0; r < 3; ++r) {
-      c[r] += cross(w, pv, r);
-      c[3 + r] += cross(w, pw, r) + cross(v, pv, r);
+  if (!fast_) {
+    // Full bias in quasi-velocity form nu = (nu_b, qd): c = Hdot nu - dT/dq (joint rows) plus the
+    // Euler-Poincare terms of the base rows (force w x p_v, torque w x p_w + v x p_v, p = Hf nu).
+    for (int j = 0; j < n_; ++j) nu.push_back(d_.coordinates[j].qd);
+    MomentumDerivatives m = momentum_derivatives(Hf, nu, d_.coordinates);
+    for (int i = 0; i < full; ++i) {
+      ex hdot_nu = 0;
+      for (int k = 0; k < n_; ++k) hdot_nu += m.by_coordinate[i][k] * d_.coordinates[k].qd;
+      c[i] = hdot_nu;
+    }
+    for (int k = 0; k < n_; ++k) {
+      ex dT = 0;
+      for (int i = 0; i < full; ++i) dT += nu[i] * m.by_coordinate[i][k];
+      c[nb + k] -= dT / 2;
+    }
+    const std::vector<ex>& p = m.momentum;
+    if (planar) {  // nu_b = (vx, vy, w)
+      c[0] += -nu[2] * p[1];
+      c[1] += nu[2] * p[0];
+      c[2] += nu[0] * p[1] - nu[1] * p[0];
+    } else {  // nu_b = (v, w)
+      auto cross = [](const ex a[3], const ex b[3], int r) {
+        return a[(r + 1) % 3] * b[(r + 2) % 3] - a[(r + 2) % 3] * b[(r + 1) % 3];
+      };
+      const ex v[3] = {nu[0], nu[1], nu[2]}, w[3] = {nu[3], nu[4], nu[5]};
+      const ex pv[3] = {p[0], p[1], p[2]}, pw[3] = {p[3], p[4], p[5]};
+      for (int r = 0; r < 3; ++r) {
+        c[r] += cross(w, pv, r);
+        c[3 + r] += cross(w, pw, r) + cross(v, pv, r);
+      }
     }
   }
-
   outs.clear();
-  symmetric_outputs(outs, Hf, "Hf", 0);
-  vector_outputs(outs, c, "c", 1);
+  SpatialRecursions recursions(d_.kinematics, base_twist);
+  if (fast_) {
+    symmetric_outputs(outs, recursions.inertia(), "Hf", 0);
+    vector_outputs(outs, recursions.newton_euler(rate_symbols(), zeros()), "c", 1);
+  } else {
+    symmetric_outputs(outs, Hf, "Hf", 0);
+    vector_outputs(outs, c, "c", 1);
+  }
   {
-    StraightLineProgram program(inputs(true, twist), outs);
+    StraightLineProgram program(inputs(true, twist), outs, "t", fast_ ? recursions.bindings() : Bindings{});
     KernelSpec k;
     k.name = "inertia_and_bias";
     k.is_public = false;
@@ -392,16 +501,21 @@ void Builder::build_free_floating_dynamics() {
 
   // Inertia derivatives: dHf/dq_k symbolically, dH*/dq_k numerically (numeric_blocks).
   outs.clear();
-  symmetric_outputs(outs, Hf, "Hf");
-  for (int k = 0; k < n_; ++k) {
-    CoordinateDifferentiator diff(d_.coordinates[k]);
-    matrix dH(full, full);
-    for (int i = 0; i < full; ++i)
-      for (int j = i; j < full; ++j) dH(i, j) = dH(j, i) = diff(Hf(i, j));
-    symmetric_outputs(outs, dH, "dHf", 0, k * full * full);
+  Bindings derivative_bindings;
+  if (fast_) {
+    inertia_with_derivatives(base_twist, "Hf", "dHf", outs, derivative_bindings);
+  } else {
+    symmetric_outputs(outs, Hf, "Hf");
+    for (int k = 0; k < n_; ++k) {
+      CoordinateDifferentiator diff(d_.coordinates[k]);
+      matrix dH(full, full);
+      for (int i = 0; i < full; ++i)
+        for (int j = i; j < full; ++j) dH(i, j) = dH(j, i) = diff(Hf(i, j));
+      symmetric_outputs(outs, dH, "dHf", 0, k * full * full);
+    }
   }
   {
-    StraightLineProgram program(inputs(false), outs);
+    StraightLineProgram program(inputs(false), outs, "t", derivative_bindings);
     KernelSpec k;
     k.name = "reduced_inertia_derivatives";
     k.is_public = false;
@@ -674,6 +788,8 @@ RobotKernels Builder::build() {
   if (d_.gravity)
     for (unsigned i = 0; i < d_.gravity->rows(); ++i) has_gravity_ = has_gravity_ || !(*d_.gravity)(i, 0).is_zero();
   result_.has_gravity = has_gravity_;
+  fast_ = spatial_recursions_apply(d_.kinematics) && !d_.quasi_velocity_base &&
+          (d_.robot->base.mode == BaseMode::fixed || d_.robot->base.mode == BaseMode::free_floating);
   result_.christoffel = o_.christoffel == GenerateOptions::Christoffel::always ||
                         (o_.christoffel == GenerateOptions::Christoffel::automatic && n_ <= 4);
   result_.support_sources.push_back(ldlt_source());
@@ -690,7 +806,26 @@ RobotKernels Builder::build() {
   OperationCount dynamics = find("inertia_and_bias").count, extra;
   std::string extra_text = add_extra_forces("h", extra);
   std::string force_doc = has_extra_forces() ? " (+ g + spring + damping forces)" : "";
-  {
+  if (fast_ && !result_.free_floating) {
+    SpatialRecursions rnea(d_.kinematics);
+    std::vector<ProgramInput> accelerations;
+    std::vector<ex> qdd;
+    for (int i = 0; i < n_; ++i) {
+      symbol a(fmt::format("qdd{}", i));
+      accelerations.push_back({a, fmt::format("qdd[{}]", i), false});
+      qdd.push_back(a);
+    }
+    std::vector<ex> tau = rnea.newton_euler(rate_symbols(), qdd);
+    std::vector<ex> forces = extra_forces();
+    for (int i = 0; i < n_; ++i) tau[i] += forces[i];
+    std::vector<ProgramOutput> outs;
+    vector_outputs(outs, tau, "tau");
+    result_.kernels.push_back(tape_kernel(
+        "inverse_dynamics", "Generalized forces tau = H(q) qdd + C(q, qd) qd" + force_doc + ", recursive Newton-Euler.",
+        {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), in("qdd", n_, 1, "accelerations"),
+         out("tau", n_, 1, "generalized forces"), parameters()},
+        true, outs, "void", "", rnea.bindings(), accelerations));
+  } else {
     KernelSpec k;
     k.name = "inverse_dynamics";
     k.doc = "Generalized forces tau = H(q) qdd + C(q, qd) qd" + force_doc + ".";

@@ -153,9 +153,9 @@ std::string kernel_table_file(const RobotDescription& robot, const RobotKernels&
     s += fmt::format("{} table_{}({}) {{ {} }}\n", e.return_type, e.field, e.signature, body);
     fill += fmt::format("    t.{0} = &table_{0};\n", e.field);
   }
-  const char* base = robot.base.mode == BaseMode::fixed      ? "fixed"
-                     : robot.base.mode == BaseMode::floating ? "floating"
-                                                             : "free_floating";
+  const char* base = robot.base.mode == BaseMode::fixed           ? "fixed"
+                     : robot.base.mode == BaseMode::free_floating ? "free_floating"
+                                                                  : "floating";
   s += "\n}  // namespace\n\nconst runtime::KernelTable& kernel_table() {\n"
        "  static const runtime::KernelTable table = [] {\n    runtime::KernelTable t;\n"
        "    t.name = robot_name;\n    t.dof = dof;\n    t.coordinate_names = coordinate_names;\n";

@@ -9,8 +9,13 @@
 //     for higher powers);
 //   - single-factor products and single-term sums are aliases, not statements;
 //   - dead code elimination: only what the outputs reach is emitted.
-// Each remaining node is one `const double tN = ...;` statement, numbered in tape order, so
-// the same outputs always give the same text.
+// The program is then put in a canonical form that does not depend on how GiNaC happened to
+// order the operands of sums and products (GiNaC orders by hashes that include type-info
+// addresses, which change from run to run): every node gets a structural key from its kind,
+// constants and operands' keys; operands are sorted by key, the sign of every sum is normalized
+// (first term added), and nodes with equal keys are merged (commutative CSE). Each node is one
+// `const double tN = ...;` statement, numbered in dependency order from the outputs, so the
+// same outputs always give the same text.
 //
 // Inputs marked `late` become available only in the second phase of a kernel (e.g. the base
 // twist of a free-floating robot, computed numerically from the phase-0 inertia blocks):
@@ -21,6 +26,8 @@
 
 #include <ginac/ginac.h>
 
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,8 +47,12 @@ struct ProgramOutput {
 
 class StraightLineProgram {
  public:
+  // bindings: intermediate quantities (symbol = expression, in order; an expression may use
+  // inputs and earlier bindings). They keep recursive algorithms O(n): GiNaC flattens nested
+  // sums and products, which would otherwise re-expand every shared partial sum.
   StraightLineProgram(const std::vector<ProgramInput>& inputs, const std::vector<ProgramOutput>& outputs,
-                      const std::string& temporary_prefix = "t");
+                      const std::string& temporary_prefix = "t",
+                      const std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>& bindings = {});
 
   // Statements of `phase` (0 or 1), then the assignments of that phase's outputs.
   std::string emit(int phase, const std::string& indent = "  ") const;
@@ -57,13 +68,15 @@ class StraightLineProgram {
     bool negated = false;
   };
   struct Node {
-    enum class Kind { input, product, sum, reciprocal_power } kind = Kind::input;
+    enum class Kind { input, product, sum, reciprocal_power, binding, alias, copy } kind = Kind::input;
     std::string input_expression;
     double coefficient = 1;        // product: positive magnitude
     std::vector<int> factors;      // product: node ids (repeats allowed); reciprocal_power: base
     long exponent = 0;             // reciprocal_power: |k|
     std::vector<std::pair<int, bool>> terms;  // sum: (node, subtract)
     double constant = 0;           // sum: folded constant term
+    int binding = -1;              // binding placeholder: index into the bindings
+    Ref value;                     // copy: the (negated or literal) value of a binding
     bool late = false;
     bool reachable = false;
     int phase = 0;
@@ -73,7 +86,35 @@ class StraightLineProgram {
   Ref make_product(double coefficient, std::vector<int> factors, bool late);
   std::string reference_text(const Ref& r) const;  // "t3", "-t3", "0.5"
   std::string node_expression(const Node& n, OperationCount& cost) const;
-  void mark(int node, int phase);
+  // Canonical form (see above).
+  struct CanonicalRef {
+    int node = -1;       // index into canonical_; -1: literal
+    double literal = 0;  // sign included
+    bool negated = false;
+  };
+  struct CanonicalNode {
+    Node::Kind kind = Node::Kind::input;
+    std::string input_expression;
+    double coefficient = 1, constant = 0;
+    std::vector<int> factors;                 // product (sorted by key), reciprocal: {base}
+    std::vector<std::pair<int, bool>> terms;  // sum (sorted by key), first term added
+    bool late = false;
+    std::uint64_t key = 0;
+    std::string name;
+    int phase = 0;
+  };
+  CanonicalRef canonical(const Ref& r);
+  CanonicalRef canonical_node(int node);
+  CanonicalRef intern(CanonicalNode n);
+  std::string canonical_text(const CanonicalRef& r) const;
+  std::string canonical_expression(const CanonicalNode& n, OperationCount& cost) const;
+  std::vector<int> post_order(const std::vector<int>& roots) const;
+
+  std::vector<CanonicalNode> canonical_;
+  std::vector<int> canonical_of_;            // raw node -> canonical ref cache (-2: not yet)
+  std::vector<CanonicalRef> canonical_cache_;
+  std::map<std::uint64_t, int> by_key_;
+  std::vector<std::pair<CanonicalRef, ProgramOutput>> canonical_outputs_;
 
   std::vector<Node> nodes_;
   std::vector<std::pair<Ref, ProgramOutput>> outputs_;

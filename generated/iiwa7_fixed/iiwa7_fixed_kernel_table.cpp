@@ -1,0 +1,51 @@
+// iiwa7_fixed: the runtime's KernelTable (default Parameters). Generated from
+// robots/iiwa7_fixed.yaml; do not edit.
+#include "iiwa7_fixed.hpp"
+#include "runtime/model/kernel_table.hpp"
+
+namespace recoverdyn::generated::iiwa7_fixed {
+
+const runtime::KernelTable& kernel_table();
+
+namespace {
+
+void table_mass_matrix(const double* q, double* H) { mass_matrix(q, H); }
+void table_bias(const double* q, const double* qd, double* b) { bias(q, qd, b); }
+void table_coriolis_matrix(const double* q, const double* qd, double* C) { coriolis_matrix(q, qd, C); }
+void table_gravity(const double* q, double* g) { gravity(q, g); }
+void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau) { inverse_dynamics(q, qd, qdd, tau); }
+runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd) { return forward_dynamics(q, qd, tau, qdd) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+double table_kinetic_energy(const double* q, const double* qd) { return kinetic_energy(q, qd); }
+double table_potential_energy(const double* q) { return potential_energy(q); }
+void table_link_origins(const double* q, double* origins) { link_origins(q, origins); }
+void table_end_effector(const double* q, double* x) { end_effector(q, x); }
+void table_end_effector_jacobian(const double* q, double* J) { end_effector_jacobian(q, J); }
+
+}  // namespace
+
+const runtime::KernelTable& kernel_table() {
+  static const runtime::KernelTable table = [] {
+    runtime::KernelTable t;
+    t.name = robot_name;
+    t.dof = dof;
+    t.coordinate_names = coordinate_names;
+    t.planar = false;
+    t.base = runtime::BaseKind::fixed;
+    t.link_count = link_count;
+    t.mass_matrix = &table_mass_matrix;
+    t.bias = &table_bias;
+    t.coriolis_matrix = &table_coriolis_matrix;
+    t.gravity = &table_gravity;
+    t.inverse_dynamics = &table_inverse_dynamics;
+    t.forward_dynamics = &table_forward_dynamics;
+    t.kinetic_energy = &table_kinetic_energy;
+    t.potential_energy = &table_potential_energy;
+    t.link_origins = &table_link_origins;
+    t.end_effector = &table_end_effector;
+    t.end_effector_jacobian = &table_end_effector_jacobian;
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace recoverdyn::generated::iiwa7_fixed

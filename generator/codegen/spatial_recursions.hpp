@@ -1,0 +1,89 @@
+// O(n) symbolic recursions over the serial chain, for kernels that are called in loops:
+// everything in base-frame spatial coordinates (angular part first, reference point at the
+// base-frame origin), built as a sequence of bindings so that CSE keeps the recursion
+// structure instead of GiNaC re-flattening every partial sum.
+//   composite rigid body algorithm   H_ij = s_i^T I^c_max(i,j) s_j, I^c_j = inertia of bodies j..N
+//                                    (free-floating: base columns S_b, H_bb = S_b^T I^c_0 S_b)
+//   recursive Newton-Euler           tau = RNEA(q, qd, qdd): v_k = v_(k-1) + s_k qd_k,
+//                                    a_k = a_(k-1) + v_k x s_k qd_k + s_k qdd_k,
+//                                    f_k = I_k a_k + v_k x* I_k v_k, tau_k = s_k . sum_(j>=k) f_j
+// With zero accelerations (and, for a free-floating base, the base twist as the velocity of
+// body 0 at zero base acceleration) the RNEA gives the velocity-product terms C qd: in the base
+// frame the base rows are the quasi-velocity (Euler-Poincare) equations, since the spatial
+// acceleration of a body in its own coordinates is the derivative of its body twist.
+// Spatial inertia of body k about the origin: (m, h = m c, A = I_c + m (|c|^2 1 - c c^T)).
+#pragma once
+
+#include "generator/model/kinematic_model.hpp"
+
+#include <ginac/ginac.h>
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace recoverdyn::codegen {
+
+using Bindings = std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>;
+
+// Can the recursions describe this model? (Serial chain of rigid links; not with flexible-joint
+// rotors, whose kinetic energy the Lagrangian path handles.)
+bool spatial_recursions_apply(const KinematicModel& model);
+
+class SpatialRecursions {
+ public:
+  // base_twist: free-floating base twist symbols in H's order (planar vx, vy, w; spatial v(3),
+  // w(3)); empty for a fixed base.
+  SpatialRecursions(const KinematicModel& model, std::vector<GiNaC::ex> base_twist = {});
+
+  // H (fixed base) or the full floating-base H (base twist first).
+  GiNaC::matrix inertia();
+  // RNEA generalized forces (base rows first for a floating base) for joint rates `qd` and
+  // accelerations `qdd` (zeros: the bias C qd); the base acceleration is zero.
+  std::vector<GiNaC::ex> newton_euler(const std::vector<GiNaC::ex>& qd, const std::vector<GiNaC::ex>& qdd);
+  // Kinetic energy 1/2 sum_k v_k . I_k v_k for the same rates (call after newton_euler).
+  GiNaC::ex kinetic_energy() const { return kinetic_energy_; }
+
+  const Bindings& bindings() const { return bindings_; }
+
+ private:
+  using V3 = std::array<GiNaC::ex, 3>;
+  struct Motion {
+    V3 w, v;
+  };
+  struct BodyInertia {
+    GiNaC::ex m;
+    V3 h;
+    std::array<GiNaC::ex, 6> A;  // xx, yy, zz, xy, xz, yz
+  };
+  GiNaC::ex bind(const GiNaC::ex& e, const std::string& stem);
+  V3 bind(const V3& v, const std::string& stem);
+  Motion bind(const Motion& m, const std::string& stem);
+  Motion apply(const BodyInertia& I, const Motion& s) const;  // momentum (angular, linear)
+  std::vector<Motion> base_columns() const;
+
+  const KinematicModel& model_;
+  std::vector<GiNaC::ex> base_twist_;
+  Bindings bindings_;
+  int counter_ = 0;
+  std::vector<Motion> axes_;          // s_k, joint k (0-based)
+  std::vector<BodyInertia> bodies_;   // [0] base, [k] link k
+  GiNaC::ex kinetic_energy_ = 0;
+};
+
+}  // namespace recoverdyn::codegen
+
+namespace recoverdyn::codegen {
+
+// Forward-mode differentiation along one coordinate through a binding sequence: every binding
+// b_i = e_i gets a derivative binding db_i = de_i/dq|explicit + sum_j (de_i/db_j) db_j (zero
+// derivatives are dropped), and so does every output. The result keeps the O(n) structure.
+struct DifferentiatedBindings {
+  Bindings bindings;             // derivative bindings only (append after the originals)
+  std::vector<GiNaC::ex> outputs;  // d(output)/dq
+};
+DifferentiatedBindings differentiate_bindings(const Bindings& bindings, const std::vector<GiNaC::ex>& outputs,
+                                              const Coordinate& coordinate, const std::string& stem);
+
+}  // namespace recoverdyn::codegen
