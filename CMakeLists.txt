@@ -7,6 +7,17 @@ project(recoverdyn VERSION 0.1.0 LANGUAGES CXX)
 # RECOVERDYN_WITH_GENERATOR=OFF builds the runtime and generated kernels alone.
 option(RECOVERDYN_WITH_GENERATOR "Build the GiNaC-based generator and the recoverdyn CLI" ON)
 option(RECOVERDYN_BUILD_TESTS "Build the Catch2 test suite" ON)
+# Robustness builds (issue 8; scripts/setup_and_test.sh, scripts/fuzz.sh): each in its own
+# build directory. RECOVERDYN_FUZZ needs clang and builds the libFuzzer harnesses of fuzz/.
+option(RECOVERDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (any report aborts)" OFF)
+option(RECOVERDYN_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; implies the sanitizers)" OFF)
+if(RECOVERDYN_SANITIZE OR RECOVERDYN_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RECOVERDYN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -100,4 +111,8 @@ if(RECOVERDYN_BUILD_TESTS)
     target_compile_options(${target} PRIVATE ${RECOVERDYN_WARNINGS})
     catch_discover_tests(${target} TEST_PREFIX "${area}:" PROPERTIES TIMEOUT 600)
   endforeach()
+endif()
+
+if(RECOVERDYN_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -580,11 +580,21 @@ RobotDescription Reader::read_root(const YAML::Node& root) {
 RobotDescription parse_robot_description(const std::string& yaml_text, const std::string& file_name) {
   // An overlay (a YAML file with a top-level `urdf:` key) completes a URDF (overlay.hpp).
   if (is_urdf_overlay(yaml_text)) return read_urdf_with_overlay_text(yaml_text, file_name);
-  return Reader(file_name).read(yaml_text);
+  try {
+    return Reader(file_name).read(yaml_text);
+  } catch (const YAML::Exception& e) {
+    // A value of the wrong YAML type where the reader converts (as<std::string>() of a list, a
+    // flag that is not a boolean): user input, reported like every other description error.
+    throw DescriptionError(file_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected value: " + e.msg);
+  }
 }
 
 RobotDescription parse_robot_description_node(const YAML::Node& root, const std::string& file_name) {
-  return Reader(file_name).read_root(root);
+  try {
+    return Reader(file_name).read_root(root);
+  } catch (const YAML::Exception& e) {
+    throw DescriptionError(file_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected value: " + e.msg);
+  }
 }
 
 RobotDescription read_robot_description(const std::string& path) {

@@ -185,6 +185,10 @@ UrdfImport import_with_overlay(const Overlay& overlay, const std::string& urdf_t
 
 RobotDescription read_urdf_with_overlay_text(const std::string& yaml_text, const std::string& file) {
   Overlay overlay = parse_overlay(yaml_text, file);
+  // Only regular files: a device or FIFO (/dev/zero) would never end.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(overlay.urdf_path, error))
+    fail(overlay, overlay.root["urdf"], "urdf", "cannot open the URDF file " + overlay.urdf_path + " (not a regular file)");
   std::ifstream in(overlay.urdf_path);
   if (!in) fail(overlay, overlay.root["urdf"], "urdf", "cannot open the URDF file " + overlay.urdf_path);
   std::stringstream buffer;

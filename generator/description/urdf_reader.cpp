@@ -9,6 +9,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -445,6 +446,8 @@ RobotDescription parse_urdf_description(const std::string& urdf_text, const std:
 }
 
 RobotDescription read_urdf_description(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw DescriptionError(path, 0, "", "cannot open the file (not a regular file)");
   std::ifstream in(path);
   if (!in) throw DescriptionError(path, 0, "", "cannot open the file");
   std::stringstream buffer;

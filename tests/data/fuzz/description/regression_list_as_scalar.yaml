@@ -1,0 +1,4 @@
+robot: x
+geometry: [1]
+base: {mode: fixed}
+links: []
