@@ -22,6 +22,10 @@ void table_end_effector(const double* q, double* x) { end_effector(q, x); }
 void table_end_effector_jacobian(const double* q, double* J) { end_effector_jacobian(q, J); }
 void table_base_cm_from_system_cm(const double* q, double* r) { base_cm_from_system_cm(q, r); }
 void table_full_mass_matrix(const double* q, double* H) { full_mass_matrix(q, H); }
+void table_spring_force(const double* q, double* f) { spring_force(q, f); }
+void table_damping_force(const double* qd, double* f) { damping_force(qd, f); }
+void table_motor_input(double* N) { motor_input(N); }
+void table_generalized_jacobian(const double* q, double* J) { generalized_jacobian(q, J); }
 
 }  // namespace
 
@@ -35,6 +39,7 @@ const runtime::KernelTable& kernel_table() {
     t.base = runtime::BaseKind::free_floating;
     t.link_count = link_count;
     t.base_twist_dim = base_twist_dim;
+    t.motor_count = 2;
     t.mass_matrix = &table_mass_matrix;
     t.bias = &table_bias;
     t.coriolis_matrix = &table_coriolis_matrix;
@@ -48,6 +53,10 @@ const runtime::KernelTable& kernel_table() {
     t.end_effector_jacobian = &table_end_effector_jacobian;
     t.base_cm_from_system_cm = &table_base_cm_from_system_cm;
     t.full_mass_matrix = &table_full_mass_matrix;
+    t.spring_force = &table_spring_force;
+    t.damping_force = &table_damping_force;
+    t.motor_input = &table_motor_input;
+    t.generalized_jacobian = &table_generalized_jacobian;
     return t;
   }();
   return table;

@@ -1745,4 +1745,44 @@ void link_origins(const double* q, double* origins, const Parameters& p) {
   origins[5] = 0.0;
 }
 
+// base_cm_from_system_cm: see the header.
+void base_cm_from_system_cm(const double* q, double* r, const Parameters& p) {
+  const double c_q1 = std::cos(q[1]);
+  const double s_q1 = std::sin(q[1]);
+  const double c_q2 = std::cos(q[2]);
+  const double s_q2 = std::sin(q[2]);
+  const double t0 = p.mm1 * p.r0;
+  const double t1 = c_q2 * c_q1;
+  const double t2 = s_q2 * s_q1;
+  const double t3 = t1 - t2;
+  const double t4 = t3 * p.l2;
+  const double t5 = p.l1 + p.r1;
+  const double t6 = c_q1 * t5;
+  const double t7 = p.r0 + t4 + t6;
+  const double t8 = t7 * p.m2;
+  const double t9 = p.r0 + t6;
+  const double t10 = t9 * p.mm2;
+  const double t11 = p.l1 * c_q1;
+  const double t12 = p.r0 + t11;
+  const double t13 = p.m1 * t12;
+  const double t14 = t0 + t8 + t10 + t13;
+  const double t15 = p.m1 + p.mm1 + p.m0 + p.m2 + p.mm2;
+  const double t16 = 1.0 / t15;
+  const double t17 = t14 * t16;
+  const double t18 = t5 * s_q1 * p.mm2;
+  const double t19 = t5 * s_q1;
+  const double t20 = c_q2 * s_q1;
+  const double t21 = s_q2 * c_q1;
+  const double t22 = t20 + t21;
+  const double t23 = t22 * p.l2;
+  const double t24 = t19 + t23;
+  const double t25 = p.m2 * t24;
+  const double t26 = p.m1 * p.l1 * s_q1;
+  const double t27 = t18 + t25 + t26;
+  const double t28 = t16 * t27;
+  r[0] = -t17;
+  r[1] = -t28;
+  r[2] = 0.0;
+}
+
 }  // namespace recoverdyn::generated::np2015_flexible_planar_rw

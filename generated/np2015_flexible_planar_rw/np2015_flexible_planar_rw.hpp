@@ -146,6 +146,13 @@ void end_effector_jacobian(const double* q, double* J, const Parameters& p = Par
 // Operations: 2 mul, 2 add, 0 div, 2 calls
 void link_origins(const double* q, double* origins, const Parameters& p = Parameters{});
 
+// Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the
+// base-frame origin).
+//   q [5]: coordinates
+//   r [3]: position
+// Operations: 20 mul, 17 add, 1 div, 4 calls
+void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Parameters{});
+
 // std::array overloads.
 inline double potential_energy(const std::array<double, 5>& q, const Parameters& p = Parameters{}) {
   return potential_energy(q.data(), p);
@@ -188,6 +195,9 @@ inline void end_effector_jacobian(const std::array<double, 5>& q, std::array<dou
 }
 inline void link_origins(const std::array<double, 5>& q, std::array<double, 6>& origins, const Parameters& p = Parameters{}) {
   return link_origins(q.data(), origins.data(), p);
+}
+inline void base_cm_from_system_cm(const std::array<double, 5>& q, std::array<double, 3>& r, const Parameters& p = Parameters{}) {
+  return base_cm_from_system_cm(q.data(), r.data(), p);
 }
 
 }  // namespace recoverdyn::generated::np2015_flexible_planar_rw

@@ -50,5 +50,8 @@ inline void end_effector_jacobian(const Eigen::Matrix<double, 5, 1>& q, Eigen::M
 inline void link_origins(const Eigen::Matrix<double, 5, 1>& q, Eigen::Matrix<double, 2, 3, Eigen::RowMajor>& origins, const Parameters& p = Parameters{}) {
   return link_origins(q.data(), origins.data(), p);
 }
+inline void base_cm_from_system_cm(const Eigen::Matrix<double, 5, 1>& q, Eigen::Matrix<double, 3, 1>& r, const Parameters& p = Parameters{}) {
+  return base_cm_from_system_cm(q.data(), r.data(), p);
+}
 
 }  // namespace recoverdyn::generated::np2015_flexible_planar_rw

@@ -19,6 +19,10 @@ double table_potential_energy(const double* q) { return potential_energy(q); }
 void table_link_origins(const double* q, double* origins) { link_origins(q, origins); }
 void table_end_effector(const double* q, double* x) { end_effector(q, x); }
 void table_end_effector_jacobian(const double* q, double* J) { end_effector_jacobian(q, J); }
+void table_base_cm_from_system_cm(const double* q, double* r) { base_cm_from_system_cm(q, r); }
+void table_spring_force(const double* q, double* f) { spring_force(q, f); }
+void table_damping_force(const double* qd, double* f) { damping_force(qd, f); }
+void table_motor_input(double* N) { motor_input(N); }
 
 }  // namespace
 
@@ -29,8 +33,9 @@ const runtime::KernelTable& kernel_table() {
     t.dof = dof;
     t.coordinate_names = coordinate_names;
     t.planar = true;
-    t.base = runtime::BaseKind::floating;
+    t.base = runtime::BaseKind::attitude_controlled;
     t.link_count = link_count;
+    t.motor_count = 2;
     t.mass_matrix = &table_mass_matrix;
     t.bias = &table_bias;
     t.coriolis_matrix = &table_coriolis_matrix;
@@ -41,6 +46,10 @@ const runtime::KernelTable& kernel_table() {
     t.link_origins = &table_link_origins;
     t.end_effector = &table_end_effector;
     t.end_effector_jacobian = &table_end_effector_jacobian;
+    t.base_cm_from_system_cm = &table_base_cm_from_system_cm;
+    t.spring_force = &table_spring_force;
+    t.damping_force = &table_damping_force;
+    t.motor_input = &table_motor_input;
     return t;
   }();
   return table;

@@ -21,6 +21,7 @@ void table_end_effector(const double* q, double* x) { end_effector(q, x); }
 void table_end_effector_jacobian(const double* q, double* J) { end_effector_jacobian(q, J); }
 void table_base_cm_from_system_cm(const double* q, double* r) { base_cm_from_system_cm(q, r); }
 void table_full_mass_matrix(const double* q, double* H) { full_mass_matrix(q, H); }
+void table_generalized_jacobian(const double* q, double* J) { generalized_jacobian(q, J); }
 
 }  // namespace
 
@@ -46,6 +47,7 @@ const runtime::KernelTable& kernel_table() {
     t.end_effector_jacobian = &table_end_effector_jacobian;
     t.base_cm_from_system_cm = &table_base_cm_from_system_cm;
     t.full_mass_matrix = &table_full_mass_matrix;
+    t.generalized_jacobian = &table_generalized_jacobian;
     return t;
   }();
   return table;

@@ -205,6 +205,7 @@ class Builder {
   void build_free_floating_dynamics();
   void build_common();
   void build_failure_recovery();
+  KernelSpec base_cm_kernel();
 
   std::vector<ex> rate_symbols() const {
     std::vector<ex> r;
@@ -642,19 +643,21 @@ void Builder::build_free_floating_dynamics() {
     k.count += full_count + eliminate_base_count(nb, n_) + matrix_vector_count(3 * n_, nb);
     result_.kernels.push_back(k);
   }
-  {
-    ex mass_moment[3] = {0, 0, 0};
-    for (std::size_t b = 1; b < d_.kinematics.bodies.size(); ++b)
-      for (int i = 0; i < 3; ++i) mass_moment[i] += d_.kinematics.bodies[b].mass * d_.kinematics.bodies[b].com(i, 0);
-    for (const auto& rotor : d_.kinematics.rotors)
-      for (int i = 0; i < 3; ++i) mass_moment[i] += rotor.mass * rotor.com(i, 0);
-    outs.clear();
-    for (int i = 0; i < 3; ++i) outs.push_back({-mass_moment[i] / d_.kinematics.total_mass, {fmt::format("r[{}]", i)}, 0});
-    result_.kernels.push_back(tape_kernel(
-        "base_cm_from_system_cm",
-        "Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the base-frame origin).",
-        {in("q", n_, 1, "coordinates"), out("r", 3, 1, "position"), parameters()}, false, outs));
-  }
+  result_.kernels.push_back(base_cm_kernel());
+}
+
+KernelSpec Builder::base_cm_kernel() {
+  ex mass_moment[3] = {0, 0, 0};
+  for (std::size_t b = 1; b < d_.kinematics.bodies.size(); ++b)
+    for (int i = 0; i < 3; ++i) mass_moment[i] += d_.kinematics.bodies[b].mass * d_.kinematics.bodies[b].com(i, 0);
+  for (const auto& rotor : d_.kinematics.rotors)
+    for (int i = 0; i < 3; ++i) mass_moment[i] += rotor.mass * rotor.com(i, 0);
+  std::vector<ProgramOutput> outs;
+  for (int i = 0; i < 3; ++i) outs.push_back({-mass_moment[i] / d_.kinematics.total_mass, {fmt::format("r[{}]", i)}, 0});
+  return tape_kernel(
+      "base_cm_from_system_cm",
+      "Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the base-frame origin).",
+      {in("q", n_, 1, "coordinates"), out("r", 3, 1, "position"), parameters()}, false, outs);
 }
 
 void Builder::build_common() {
@@ -886,6 +889,8 @@ RobotKernels Builder::build() {
                                         {in("q", n_, 1, "coordinates"), out("origins", links, 3, "positions"),
                                          parameters()},
                                         false, outs));
+
+  if (d_.robot->base.mode == BaseMode::attitude_controlled) result_.kernels.push_back(base_cm_kernel());
 
   bool all_actuated = true;
   for (const auto& c : d_.coordinates) all_actuated = all_actuated && c.actuated;

@@ -139,6 +139,10 @@ std::string kernel_table_file(const RobotDescription& robot, const RobotKernels&
       {"end_effector_jacobian", "const double* q, double* J", "end_effector_jacobian(q, J)", "void"},
       {"base_cm_from_system_cm", "const double* q, double* r", "base_cm_from_system_cm(q, r)", "void"},
       {"full_mass_matrix", "const double* q, double* H", "full_mass_matrix(q, H)", "void"},
+      {"spring_force", "const double* q, double* f", "spring_force(q, f)", "void"},
+      {"damping_force", "const double* qd, double* f", "damping_force(qd, f)", "void"},
+      {"motor_input", "double* N", "motor_input(N)", "void"},
+      {"generalized_jacobian", "const double* q, double* J", "generalized_jacobian(q, J)", "void"},
   };
   std::string fill;
   for (const auto& e : entries) {
@@ -153,15 +157,17 @@ std::string kernel_table_file(const RobotDescription& robot, const RobotKernels&
     s += fmt::format("{} table_{}({}) {{ {} }}\n", e.return_type, e.field, e.signature, body);
     fill += fmt::format("    t.{0} = &table_{0};\n", e.field);
   }
-  const char* base = robot.base.mode == BaseMode::fixed           ? "fixed"
-                     : robot.base.mode == BaseMode::free_floating ? "free_floating"
-                                                                  : "floating";
+  const char* base = robot.base.mode == BaseMode::fixed                 ? "fixed"
+                     : robot.base.mode == BaseMode::free_floating       ? "free_floating"
+                     : robot.base.mode == BaseMode::attitude_controlled ? "attitude_controlled"
+                                                                        : "floating";
   s += "\n}  // namespace\n\nconst runtime::KernelTable& kernel_table() {\n"
        "  static const runtime::KernelTable table = [] {\n    runtime::KernelTable t;\n"
        "    t.name = robot_name;\n    t.dof = dof;\n    t.coordinate_names = coordinate_names;\n";
   s += fmt::format("    t.planar = {};\n    t.base = runtime::BaseKind::{};\n    t.link_count = link_count;\n",
                    robot.geometry == Geometry::planar ? "true" : "false", base);
   if (k.free_floating) s += "    t.base_twist_dim = base_twist_dim;\n";
+  if (k.flexible) s += fmt::format("    t.motor_count = {};\n", robot.links.size());
   s += fill + "    return t;\n  }();\n  return table;\n}\n\n}  // namespace recoverdyn::generated::" + ns + "\n";
   return s;
 }
