@@ -1,5 +1,6 @@
 #include "generator/analysis/analysis_model.hpp"
 
+#include "generator/analysis/parameter_conditions.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
 
@@ -84,12 +85,20 @@ AnalysisModel build_analysis_model(const RobotDescription& robot, std::size_t ma
   for (unsigned r = 0; r < n; ++r)
     for (unsigned c = 0; c < n; ++c)
       m.inertia(r, c) = m.values.empty() ? m.inertia_symbolic(r, c) : m.inertia_symbolic(r, c).subs(m.values);
-  if (!m.parameters.empty()) {
+  // Only where the design conditions will be solved (parameter_conditions.hpp): few symbols, and
+  // entries that run through few angles (expansion cost grows with the angles, not the DAG size).
+  if (!m.parameters.empty() && m.parameters.size() <= kMaxConditionSymbols) {
     auto inputs = coordinate_inputs(m.coordinates, m.parameters);
     bool small = true;
     for (unsigned r = 0; r < n && small; ++r)
-      for (unsigned c = r; c < n && small; ++c)
-        small = ExpressionTape(inputs, {m.inertia_symbolic(r, c)}).size() - inputs.size() <= max_nodes;
+      for (unsigned c = r; c < n && small; ++c) {
+        const ex& e = m.inertia_symbolic(r, c);
+        small = ExpressionTape(inputs, {e}).size() - inputs.size() <= max_nodes;
+        int angles = 0;
+        for (const auto& q : m.coordinates)
+          if (small && q.trigonometric() && (e.has(q.c) || e.has(q.s))) ++angles;
+        small = small && angles <= 4;
+      }
     if (small) {
       TrigCanonicalizer canon(m.coordinates);
       m.symbolic_canonical.assign(n, std::vector<RationalEntry>(n));

@@ -75,6 +75,12 @@ CouplingResult analyze_coupling(const AnalysisModel& model, const ExactZeroTeste
     b.expression_latex = latex_of(shown);
     r.breakers.push_back(b);
   }
+  if (model.parameters.size() > kMaxConditionSymbols) {
+    r.decoupling_conditions = conditions_not_computed(
+        ParameterConditions::Status::not_computed,
+        "not computed: " + std::to_string(model.parameters.size()) + " design symbols, more than the branch search handles");
+    return r;
+  }
   r.decoupling_conditions = solve_polynomial_system(coordinate_coefficients(entry.numerator, model.coordinates),
                                                     model.parameters, *model.robot, {entry.denominator},
                                                     model.coordinates);

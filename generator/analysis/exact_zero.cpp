@@ -24,10 +24,12 @@ std::size_t ExactZeroTester::nodes(const std::vector<ex>& expressions) const {
 bool ExactZeroTester::small_enough(const ex& e) const {
   // Expansion cost grows with the number of angles a chain entry runs through (rotations that
   // cancel only after reduction), not just with the DAG size.
+  // (DAG size first: has() walks the expression as a tree, affordable only on small DAGs.)
+  if (max_nodes_ == 0 || nodes({e}) > max_nodes_) return false;
   int angles = 0;
   for (const auto& c : coordinates_)
     if (c.trigonometric() && (e.has(c.c) || e.has(c.s))) ++angles;
-  return angles <= max_angles_ && nodes({e}) <= max_nodes_;
+  return angles <= max_angles_;
 }
 
 ZeroDecision ExactZeroTester::decide(const ex& e) const {
@@ -44,7 +46,7 @@ ZeroDecision ExactZeroTester::decide(const ex& e) const {
 }
 
 ZeroDecision ExactZeroTester::decide_all(const std::vector<ex>& expressions) const {
-  bool small = true;
+  bool small = max_nodes_ > 0;
   for (const auto& e : expressions) small = small && small_enough(e);
   ZeroDecision d;
   if (small && nodes(expressions) <= 4 * max_nodes_) {

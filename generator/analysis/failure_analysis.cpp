@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -10,6 +12,14 @@ namespace recoverdyn::analysis {
 using namespace GiNaC;
 
 namespace {
+
+// RECOVERDYN_ANALYSIS_TRACE=1 prints the time of each stage to stderr.
+void trace(const std::string& what, std::chrono::steady_clock::time_point& since) {
+  static const bool on = std::getenv("RECOVERDYN_ANALYSIS_TRACE") != nullptr;
+  auto now = std::chrono::steady_clock::now();
+  if (on) std::fprintf(stderr, "[analysis] %-40s %.3f s\n", what.c_str(), std::chrono::duration<double>(now - since).count());
+  since = now;
+}
 
 std::string joined(const std::vector<std::string>& items) {
   std::string s;
@@ -56,9 +66,10 @@ std::string value_text(const ex& e) {
 }
 
 FailureAnalysis analyze_failure(const AnalysisModel& model, const ExactZeroTester& tester, const WorkspaceSampler& sampler,
-                                const std::vector<int>& failed) {
+                                const std::vector<int>& failed, const std::vector<IgnorabilityResult>& survey) {
   FailureAnalysis f;
   f.failed = failed;
+  auto clock = std::chrono::steady_clock::now();
   for (int k = 0; k < static_cast<int>(model.dof()); ++k) {
     if (std::find(failed.begin(), failed.end(), k) != failed.end()) continue;
     (model.coordinates[k].actuated ? f.working : f.passive).push_back(k);
@@ -82,17 +93,34 @@ FailureAnalysis analyze_failure(const AnalysisModel& model, const ExactZeroTeste
         f.coupled_with.push_back(j);
     }
   std::sort(f.coupled_with.begin(), f.coupled_with.end());
+  trace("coupling", clock);
   // 2. Output controllability.
   f.controllability = analyze_output_controllability(model, tester, failed, f.working, f.passive, f.couplings);
   const bool controllable = f.controllability.rank_generic == f.controllability.rank_full;
+  trace("output controllability", clock);
   // 3. Ignorability.
   std::set<std::string> ignorability_methods;
   f.ignorable = true;
   for (int fi : failed) {
-    f.ignorability.push_back(analyze_ignorability(model, tester, fi, true));
+    if (model.symbolic_canonical.empty()) {
+      // No design conditions to solve: the survey already decided it with the same tester.
+      IgnorabilityResult r = survey[fi];
+      r.conditions = model.parameters.empty()
+                         ? conditions_not_computed(ParameterConditions::Status::no_symbols, "no design symbols declared")
+                         : conditions_not_computed(ParameterConditions::Status::not_computed,
+                                                   model.parameters.size() > kMaxConditionSymbols
+                                                       ? "not computed: " + std::to_string(model.parameters.size()) +
+                                                             " design symbols, more than the branch search handles (" +
+                                                             std::to_string(kMaxConditionSymbols) + ")"
+                                                       : "not computed: expression too large");
+      f.ignorability.push_back(r);
+    } else {
+      f.ignorability.push_back(analyze_ignorability(model, tester, fi, true));
+    }
     f.ignorable = f.ignorable && f.ignorability.back().ignorable;
     ignorability_methods.insert(f.ignorability.back().method);
   }
+  trace("ignorability", clock);
   std::vector<std::string> cm(coupling_methods.begin(), coupling_methods.end());
   if (f.couplings.empty()) cm.push_back("structural (no working coordinate)");
   if (failed.size() > 1 || !f.passive.empty()) cm.push_back(f.controllability.method + " (rank)");
@@ -125,6 +153,7 @@ FailureAnalysis analyze_failure(const AnalysisModel& model, const ExactZeroTeste
     f.recommendation = recommend_sacrifice(model, failed, f.working, f.couplings, sampler);
   else
     f.recommendation.reason = "nothing to sacrifice: " + f.verdict_reason;
+  trace("recommendation", clock);
   if (!f.passive.empty() && f.verdict != Verdict::not_recoverable)
     f.notes.push_back("with unactuated coordinates besides the failed ones, eq. 12 needs the reduced dynamics of every "
                       "torque-free coordinate; the verdict assumes the sacrificed joint absorbs them");
@@ -137,6 +166,8 @@ AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector
   auto start = std::chrono::steady_clock::now();
   AnalysisReport report;
   report.model = build_analysis_model(robot);
+  auto clock = start;
+  trace("model", clock);
   const AnalysisModel& model = report.model;
   report.robot = robot.name;
   report.description = robot.description;
@@ -149,7 +180,8 @@ AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector
   for (const auto& name : robot.symbol_order) report.parameter_values.emplace_back(name, value_text(robot.symbol_defaults.at(name)));
   report.notes = model.notes;
   if (robot.flexible())
-    report.notes.push_back("flexible joints (paper 2) are analysed through the rigid inertia matrix of paper 1");
+    report.notes.push_back("flexible joints (paper 2): the verdicts use the inertia matrix only (paper 1); the coupling "
+                           "of motor and link through the drive springs K (paper 2 eq. 16a) is not taken into account");
 
   std::vector<std::vector<int>> sets;
   if (failure_sets.empty()) {
@@ -162,7 +194,8 @@ AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector
   WorkspaceSampler sampler(model.coordinates);
   for (int k = 0; k < static_cast<int>(model.dof()); ++k)
     report.survey.push_back(analyze_ignorability(model, tester, k, false));
-  for (const auto& s : sets) report.failures.push_back(analyze_failure(model, tester, sampler, s));
+  trace("ignorability survey", clock);
+  for (const auto& s : sets) report.failures.push_back(analyze_failure(model, tester, sampler, s, report.survey));
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

@@ -2,6 +2,10 @@
 
 #include "generator/symbolic/trig_canonical.hpp"
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
 namespace recoverdyn::analysis {
 
 using namespace GiNaC;
@@ -22,13 +26,11 @@ IgnorabilityResult analyze_ignorability(const AnalysisModel& model, const ExactZ
   }
   const unsigned n = model.inertia_symbolic.rows();
   CoordinateDifferentiator d_dq(q);
-  std::vector<ex> symbolic, valued;
+  std::vector<ex> valued;
   std::vector<std::string> names;
   for (unsigned a = 0; a < n; ++a)
     for (unsigned b = a; b < n; ++b) {
-      ex e = d_dq(model.inertia_symbolic(a, b));
-      symbolic.push_back(e);
-      valued.push_back(model.values.empty() ? e : e.subs(model.values));
+      valued.push_back(d_dq(model.inertia(a, b)));  // H at the values: no substitution on large DAGs
       names.push_back("dh_" + model.coordinates[a].name + model.coordinates[b].name + "/d" + q.name);
     }
   ZeroDecision all = tester.decide_all(valued);
@@ -48,10 +50,18 @@ IgnorabilityResult analyze_ignorability(const AnalysisModel& model, const ExactZ
     r.conditions = conditions_not_computed(ParameterConditions::Status::not_computed, "not computed: expression too large");
     return r;
   }
+  if (model.parameters.size() > kMaxConditionSymbols) {
+    r.conditions = conditions_not_computed(ParameterConditions::Status::not_computed,
+                                           "not computed: " + std::to_string(model.parameters.size()) +
+                                               " design symbols, more than the branch search handles (" +
+                                               std::to_string(kMaxConditionSymbols) + ")");
+    return r;
+  }
   // d/dq (N / D) = (N' D - N D') / D^2 with N, D canonical: the derivation d/dq = -s d/dc + c d/ds
   // maps the ideal (s^2 + c^2 - 1) into itself, so reducing N' D - N D' is exact, and (D != 0)
   // dh/dq vanishes identically exactly when it does.
   TrigCanonicalizer canon(model.coordinates);
+  auto started = std::chrono::steady_clock::now();
   std::vector<ex> coefficients, denominators;
   for (unsigned a = 0; a < n; ++a)
     for (unsigned b = a; b < n; ++b) {
@@ -61,6 +71,9 @@ IgnorabilityResult analyze_ignorability(const AnalysisModel& model, const ExactZ
       coefficients.insert(coefficients.end(), c.begin(), c.end());
       denominators.push_back(e.denominator);
     }
+  if (std::getenv("RECOVERDYN_ANALYSIS_TRACE"))
+    std::fprintf(stderr, "[analysis]   dH/d%s: %zu coefficient polynomials in %.3f s\n", q.name.c_str(), coefficients.size(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   r.conditions = solve_polynomial_system(coefficients, model.parameters, *model.robot, denominators, model.coordinates);
   return r;
 }

@@ -3,6 +3,8 @@
 #include "generator/symbolic/trig_canonical.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -79,6 +81,7 @@ std::size_t term_count(const ex& p) { return is_a<add>(p) ? p.nops() : 1; }
 struct Branch {
   std::vector<std::pair<symbol, ex>> assignments;
   std::vector<ex> unsolved;
+  bool rational_values = false;  // some value has a symbolic denominator: substitute with normal()
 };
 
 class Solver {
@@ -94,8 +97,13 @@ class Solver {
     exmap subs;
     for (const auto& [s, v] : branch.assignments) subs[s] = v;
     std::vector<ex> remaining;
+    // Smallest first: an inconsistent branch usually shows in a small polynomial.
+    std::stable_sort(polynomials.begin(), polynomials.end(),
+                     [](const ex& a, const ex& b) { return term_count(a) < term_count(b); });
     for (const auto& p : polynomials) {
-      ex q = p.subs(subs).normal().numer().expand();
+      ex q = subs.empty() ? p : p.subs(subs);
+      q = branch.rational_values ? q.normal().numer().expand() : q.expand();
+      work_ += term_count(q);
       if (q.is_zero()) continue;
       if (is_a<numeric>(q)) return;  // inconsistent branch
       bool known = false;
@@ -109,7 +117,8 @@ class Solver {
       out_.push_back(branch);
       return;
     }
-    if (depth >= static_cast<int>(symbols_.size()) + 2 || ++visited_ > 400) {
+    if (depth >= static_cast<int>(symbols_.size()) + 2 || ++visited_ > kMaxBranches || work_ > kMaxWork) {
+      truncated_ = true;
       for (const auto& p : remaining) branch.unsolved.push_back(p);
       out_.push_back(branch);
       return;
@@ -124,6 +133,7 @@ class Solver {
         ex a = f.coeff(x, 1);
         if (!is_monomial(a)) continue;
         ex value = (-(f - a * x) / a).normal();
+        if (!is_a<numeric>(a)) next.rational_values = true;
         for (auto& [s, v] : next.assignments) v = v.subs(x == value).normal();
         next.assignments.emplace_back(x, value);
         solved = true;
@@ -137,6 +147,13 @@ class Solver {
   std::vector<symbol> symbols_;
   std::vector<Branch> out_;
   int visited_ = 0;
+  long work_ = 0;  // polynomial terms produced so far: bounds the search on large systems
+  static constexpr int kMaxBranches = 40;
+  static constexpr long kMaxWork = 300000;
+
+ public:
+  bool truncated_ = false;
+  int visited() const { return visited_; }
 };
 
 std::set<std::string> keys_of(const ParameterSolution& s) {
@@ -198,15 +215,23 @@ ParameterConditions solve_polynomial_system(const std::vector<ex>& polynomials, 
                                             const RobotDescription& robot, const std::vector<ex>& denominators,
                                             const std::vector<Coordinate>& coordinates) {
   ParameterConditions result;
+  // The same polynomial (up to a constant factor) often appears for many monomials: keep one.
   std::vector<ex> system;
-  for (const auto& p : polynomials)
-    if (!p.expand().is_zero()) system.push_back(p.expand());
+  for (const auto& p : polynomials) {
+    ex e = p.expand();
+    if (e.is_zero()) continue;
+    ex primitive = (e / e.integer_content()).expand();
+    bool seen = false;
+    for (const auto& q : system) seen = seen || q.is_equal(primitive) || q.is_equal((-primitive).expand());
+    if (!seen) system.push_back(primitive);
+  }
   if (system.empty()) {
     result.status = ParameterConditions::Status::holds_always;
     result.status_text = "holds for every value of the design symbols";
     return result;
   }
-  std::vector<Branch> branches = Solver(symbols).run(system);
+  Solver solver(symbols);
+  std::vector<Branch> branches = solver.run(system);
   auto roles = parameter_roles(robot);
   exmap defaults = robot.default_substitution();
   std::vector<ParameterSolution> solutions;
@@ -265,6 +290,11 @@ ParameterConditions solve_polynomial_system(const std::vector<ex>& polynomials, 
                                            : ParameterConditions::Status::solved;
   result.status_text = result.solutions.empty() ? "no values of the design symbols make it hold"
                                                 : std::to_string(result.solutions.size()) + " solution family(ies)";
+  if (solver.truncated_)
+    result.status_text += " (branch search truncated after " + std::to_string(solver.visited() - 1) +
+                          " branches: solutions listed with their unsolved remainder)";
+  if (std::getenv("RECOVERDYN_ANALYSIS_TRACE"))
+    std::fprintf(stderr, "[analysis]   solver: %zu polynomials, %d branches\n", system.size(), solver.visited());
   return result;
 }
 

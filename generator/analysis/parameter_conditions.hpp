@@ -49,6 +49,10 @@ ParameterConditions solve_polynomial_system(const std::vector<GiNaC::ex>& polyno
                                             const std::vector<GiNaC::ex>& denominators = {},
                                             const std::vector<Coordinate>& coordinates = {});
 
+// The branch search is exponential in the number of symbols; above this many design symbols the
+// conditions are reported as not computed (the verdicts are unaffected).
+constexpr std::size_t kMaxConditionSymbols = 14;
+
 // A ParameterConditions with the given non-computed status.
 ParameterConditions conditions_not_computed(ParameterConditions::Status status, std::string why);
 
