@@ -31,5 +31,5 @@ duration: 120
 output_period: 0.02
 integrator:
   method: rosenbrock4
-  abs_tol: 1e-10
-  rel_tol: 1e-10
+  abs_tol: 1e-7
+  rel_tol: 1e-7

@@ -34,11 +34,12 @@ StiffStatistics integrate_sampled_stiff(const OdeRhs& rhs, OdeState& x, const st
     std::copy(out.begin(), out.end(), dxdt.begin());
   };
   auto system = [&](const UblasVector& state, UblasVector& dxdt, double t) { f(state, dxdt, t); };
+  const double jacobian_step = 6e-6;
   auto jacobian = [&](const UblasVector& state, UblasMatrix& J, const double& t, UblasVector& dfdt) {
     ++stats.jacobian_evaluations;
     UblasVector probe = state, plus(n), minus(n);
     for (std::size_t k = 0; k < n; ++k) {
-      const double h = 6e-6 * std::max(std::abs(state[k]), 1e-2);
+      const double h = jacobian_step * std::max(std::abs(state[k]), 1e-2);
       probe[k] = state[k] + h;
       f(probe, plus, t);
       probe[k] = state[k] - h;

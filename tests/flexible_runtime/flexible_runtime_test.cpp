@@ -1,0 +1,190 @@
+// Paper 2 runtime: generated flexible-joint kernels against the symbolic model, the feedback
+// linearization (45) and its singular set (47), and a closed-loop run of Example 2 (path
+// tracking, bounded internal dynamics, momentum conservation, smooth spacecraft attitude rate).
+#include "tests/flexible_runtime/support.hpp"
+
+#include "generator/analysis/decoupling_matrix.hpp"
+#include "generator/description/description_reader.hpp"
+#include "generator/dynamics/symbolic_dynamics.hpp"
+#include "runtime/control/feedback_linearization_controller.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+using namespace recoverdyn;
+using namespace recoverdyn::runtime;
+
+namespace {
+
+double relative_difference(const Matrix& a, const Matrix& b) {
+  return (a - b).norm() / std::max(1e-300, std::max(a.norm(), b.norm()));
+}
+
+Vector random_state(std::mt19937& rng, int n, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Vector x(n);
+  for (int i = 0; i < n; ++i) x[i] = u(rng);
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("generated flexible-joint kernels agree with the symbolic evaluation", "[flexible][kernels]") {
+  for (const std::string name : {"np2015_flexible_planar", "np2015_flexible_planar_rw"}) {
+    const KernelTable* generated = find_kernels(name);
+    if (!generated) {
+      WARN("no generated kernels for " << name << " in this build");
+      continue;
+    }
+    INFO(name);
+    const KernelTable& symbolic =
+        testing::symbolic_kernel_table(testing::source_path("robots/" + name + ".yaml"), name == "np2015_flexible_planar" ? 0 : 1);
+    RobotModel g(*generated), s(symbolic);
+    REQUIRE(g.dof() == s.dof());
+    REQUIRE(g.flexible());
+    REQUIRE(g.motor_count() == s.motor_count());
+    REQUIRE(g.base() == s.base());
+    std::mt19937 rng(7);
+    const double tol = 1e-10;
+    for (int trial = 0; trial < 5; ++trial) {
+      const Vector q = random_state(rng, g.dof(), 3.0), qd = random_state(rng, g.dof(), 1.0),
+                   tau = random_state(rng, g.dof(), 50.0);
+      CHECK(relative_difference(g.mass_matrix(q), s.mass_matrix(q)) < tol);
+      CHECK(relative_difference(g.bias(q, qd), s.bias(q, qd)) < tol);
+      CHECK(relative_difference(g.spring_force(q), s.spring_force(q)) < tol);
+      CHECK(relative_difference(g.damping_force(qd), s.damping_force(qd)) < tol);
+      CHECK(relative_difference(g.motor_input(), s.motor_input()) < tol);
+      CHECK(std::abs(g.potential_energy(q) - s.potential_energy(q)) <= tol * (1 + std::abs(s.potential_energy(q))));
+      // The generated forward dynamics (emitted L D L^T, springs and dampers inside) against
+      // H^-1 (tau - b - spring - damping) from the symbolic pieces.
+      const Vector expected = s.mass_matrix(q).llt().solve(tau - s.bias(q, qd) - s.spring_force(q) - s.damping_force(qd));
+      CHECK(relative_difference(*g.forward_dynamics(q, qd, tau), expected) < 1e-8);
+      CHECK((g.end_effector(q) - s.end_effector(q)).norm() < 1e-10);
+      CHECK((g.base_cm_from_system_cm(q) - s.base_cm_from_system_cm(q)).norm() < 1e-10);
+      if (g.free_floating()) {
+        CHECK((g.base_velocity(q, qd).angular - s.base_velocity(q, qd).angular).norm() <
+              1e-10 * (1 + s.base_velocity(q, qd).angular.norm()));
+        // Emitted J* against central differences of the inertial end-effector position (O(h^2)).
+        CHECK(relative_difference(g.generalized_jacobian(q), s.generalized_jacobian(q)) < 1e-7);
+      }
+    }
+  }
+}
+
+TEST_CASE("feedback linearization (45) is exact off the singular set and singular on it (47)", "[flexible][control]") {
+  const KernelTable& table = testing::flexible_plant("np2015_flexible_planar");
+  RobotModel model(table);
+  FeedbackLinearizationGains gains;
+  gains.kp = Vector::Constant(2, 0.11);
+  gains.kd = Vector::Constant(2, 0.7);
+  gains.ki = Vector::Constant(2, 0.05);
+  JointQuintic motion;
+  motion.start = Eigen::Vector2d(0.0, 0.5);
+  motion.goal = Eigen::Vector2d(1.7, 1.0);
+  motion.profile.duration = 100;
+  FeedbackLinearizationController law(model, gains, std::make_shared<QuinticLinkReference>(motion));
+
+  SECTION("closed loop q_dd = q_dd,d + Kp e + Kd e_dot + KI int e (43, 45)") {
+    Vector q(4), qd(4), z(2);
+    q << 0.3, 0.8, 0.31, 0.79;
+    qd << 0.01, -0.02, 0.012, -0.018;
+    z << 0.001, -0.002;
+    const double t = 30;
+    Vector tau;
+    REQUIRE(law.compute_with_state(t, q, qd, z, tau).ok);
+    CHECK(tau.head(2).norm() == 0.0);  // no torque on the links: only the motors are driven (19c)
+    const Vector qdd = *model.forward_dynamics(q, qd, tau);
+    Eigen::VectorXd qdes, qddes, qdddes;
+    motion.evaluate(t, qdes, qddes, qdddes);
+    const Vector e = qdes - q.head(2), e_dot = qddes - qd.head(2);
+    const Vector v = qdddes + gains.kp.cwiseProduct(e) + gains.kd.cwiseProduct(e_dot) + gains.ki.cwiseProduct(z);
+    CHECK((qdd.head(2) - v).norm() < 1e-9 * (1 + v.norm()));
+  }
+
+  SECTION("singular status on a20 cos(q1 + q2) + a21 cos q2 + a22 = 0") {
+    RobotDescription robot = read_robot_description(testing::source_path("robots/np2015_flexible_planar.yaml"));
+    SymbolicDynamics dynamics = derive_dynamics(robot);
+    DecouplingAnalysis analysis = analyze_decoupling(dynamics);
+    REQUIRE(analysis.a20_value);
+    const double a20 = *analysis.a20_value, a21 = *analysis.a21_value, a22 = *analysis.a22_value;
+    int found = 0;
+    for (double q2 = -3.0; q2 <= 3.0; q2 += 0.25) {
+      const double c = -(a21 * std::cos(q2) + a22) / a20;
+      if (std::abs(c) > 1) continue;
+      const double q1 = std::acos(c) - q2;  // on the printed singular set (0D2* = 0)
+      ++found;
+      Vector q(4), qd = Vector::Zero(4), tau;
+      q << q1, q2, q1, q2;
+      ControlResult status = law.compute(10, q, qd, tau);
+      CHECK_FALSE(status.ok);
+      CHECK_THAT(status.message, Catch::Contains("singular"));
+      // Away from the set the law exists.
+      q << q1 + 0.3, q2, q1 + 0.3, q2;
+      CHECK(law.compute(10, q, qd, tau).ok);
+    }
+    CHECK(found > 0);
+  }
+}
+
+TEST_CASE("Example 2: the end effector tracks the circle, internal dynamics bounded, momentum conserved",
+          "[flexible][simulation]") {
+  Scenario ex2 = testing::load_flexible_scenario("np2015_ex2_circle");
+  ex2.setup.duration = 10;  // the first tenth of the circle: speeds up from rest through the stiff start
+  RobotModel model(*ex2.kernels);
+  auto law = make_controller(ex2, model);
+  SimulationResult run = Simulator(model, *law, ex2.setup).run();
+  REQUIRE(run.completed);
+  const auto t = run.series("t"), ex = run.series("ee_x"), ey = run.series("ee_y"), dx = run.series("ee_x_des"),
+             dy = run.series("ee_y_des");
+  // The run starts on the path (start_on_path) at rest, so there is no transient: law (45)
+  // linearizes q exactly, and the end effector leaves the path only through the rotor
+  // momentum the rigid-joint reference ignores (n I_m / 0D* ~ 1e-7 of the links') and the
+  // integrator tolerance (1e-7): far below 0.1 mm, our bound for "sub-millimetre".
+  double worst = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::hypot(ex[i] - dx[i], ey[i] - dy[i]));
+  CHECK(worst < 1e-4);
+  // It did move along the circle (a chord of a few decimetres, not a standstill).
+  CHECK(std::hypot(dx.back() - dx.front(), dy.back() - dy.front()) > 0.05);
+  // Internal (zero) dynamics: the gear-output angles stay next to their links; the deflection
+  // theta_m - q is the joint torque over k (about 1e-3 rad here), not growing.
+  for (int k = 1; k <= 2; ++k) {
+    const auto q = run.series("q" + std::to_string(k)), m = run.series("theta_m" + std::to_string(k));
+    double deflection = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) deflection = std::max(deflection, std::abs(m[i] - q[i]));
+    CHECK(std::isfinite(deflection));
+    CHECK(deflection < 0.02);
+  }
+  // Angular momentum about the system CM stays zero (full floating-base model, eq. 10).
+  const auto L = run.series("angular_momentum"), scale = run.series("momentum_scale");
+  for (std::size_t i = 0; i < L.size(); ++i) CHECK(std::abs(L[i]) <= 1e-10 * scale[i] + 1e-12);
+  // Energy: T + V_el - W stays at its start (W includes the damper dissipation).
+  double energy = 0;
+  for (double v : run.series("energy_balance")) energy = std::max(energy, std::abs(v));
+  CHECK(energy < 1e-4);
+
+  // Spacecraft attitude rate: no ringing at the joint resonance. The drive resonance of (39b),
+  // omega_res = sqrt(k / I_bar) ~ 141 rad/s, and the link-on-spring modes (~1 rad/s) would show in
+  // the second differences of the sampled theta0_dot: a smooth rate has
+  // |D2 theta0_dot| ~ dt^2 |theta0_dddot|, an oscillation of amplitude a at omega adds ~ (omega dt)^2 a.
+  // Compared with Example 1 (motor PID 34, gains 40) over the same 10 s and sample period.
+  auto roughness = [](const SimulationResult& r) {
+    const auto w = r.series("theta0_dot");
+    double d2 = 0, peak = 0;
+    for (std::size_t i = 1; i + 1 < w.size(); ++i) d2 = std::max(d2, std::abs(w[i + 1] - 2 * w[i] + w[i - 1]));
+    for (double v : w) peak = std::max(peak, std::abs(v));
+    return d2 / peak;
+  };
+  Scenario ex1 = testing::load_flexible_scenario("np2015_ex1_pid");
+  ex1.setup.duration = 10;
+  ex1.setup.output_period = ex2.setup.output_period;
+  RobotModel model1(*ex1.kernels);
+  auto pid = make_controller(ex1, model1);
+  SimulationResult run1 = Simulator(model1, *pid, ex1.setup).run();
+  REQUIRE(run1.completed);
+  const double rough_fl = roughness(run), rough_pid = roughness(run1);
+  WARN("max |D2 theta0_dot| / max |theta0_dot| (dt = " << ex2.setup.output_period << " s): Example 2 (45) " << rough_fl
+                                                       << ", Example 1 (PID) " << rough_pid);
+  CHECK(rough_fl < 1e-3);
+}
