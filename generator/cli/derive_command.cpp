@@ -1,13 +1,16 @@
 // recoverdyn derive ROBOT.yaml [--latex] [--json]: the symbolic model in readable form.
+#include "generator/analysis/modular_torus.hpp"
 #include "generator/cli/cli_common.hpp"
 #include "generator/description/description_reader.hpp"
 #include "generator/dynamics/symbolic_dynamics.hpp"
 #include "generator/symbolic/expression_tape.hpp"
+#include "generator/symbolic/torus_identity.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <iostream>
 #include <memory>
 
@@ -20,15 +23,18 @@ struct DeriveOptions {
   bool latex = false;
   bool json = false;
   std::vector<std::string> set;
-  std::size_t max_nodes = 400;
+  std::size_t max_nodes = 0;  // 0: automatic (planar 400, spatial 150)
 };
 
-// Entries small enough are shown in canonical form (polynomials in c_j, s_j); larger ones
-// (spatial free-floating models) are reported by size: `generate` turns them into code.
+// Entries are shown in canonical form (polynomials in c_j, s_j over the design symbols) where
+// that is cheap: small polynomials keep their symbols; larger or rational entries (momentum-
+// reduced models) are shown with the parameters at their values; the largest only by size
+// (`recoverdyn generate` turns them into code). Zero tests use exact torus evaluation (mod p).
 class Presenter {
  public:
-  Presenter(const SymbolicDynamics& d, std::size_t max_nodes)
-      : canon_(d.coordinates), max_nodes_(max_nodes) {
+  Presenter(const SymbolicDynamics& d, std::size_t max_nodes, bool latex)
+      : canon_(d.coordinates), coordinates_(d.coordinates), values_(d.robot->default_substitution()),
+        max_nodes_(max_nodes), latex_(latex) {
     for (const auto& c : d.coordinates) {
       if (c.trigonometric()) {
         inputs_.push_back(c.c);
@@ -37,32 +43,56 @@ class Presenter {
       inputs_.push_back(c.q);
       inputs_.push_back(c.qd);
     }
-    for (const auto& s : d.parameter_symbols()) inputs_.push_back(s);
+    parameters_ = d.parameter_symbols();
+    for (const auto& s : parameters_) inputs_.push_back(s);
   }
-  std::optional<GiNaC::ex> form(const GiNaC::ex& e) const {
+  std::string show(const GiNaC::ex& e) const {
     ExpressionTape tape(inputs_, {e});
-    if (tape.size() > max_nodes_ + inputs_.size()) return std::nullopt;
-    return canon_.canonical(e);
+    std::size_t nodes = tape.size() - inputs_.size();
+    bool rational = false;
+    for (const auto& op : tape.ops()) rational = rational || (op.kind == TapeOp::Kind::pow && op.exponent < 0);
+    if (!rational && nodes <= max_nodes_ / 2) return print(canon_.canonical(e));
+    if (nodes <= (rational ? max_nodes_ / 2 : max_nodes_))
+      return print(canon_.canonical(e.subs(values_))) + (parameters_.empty() ? "" : "   [parameters at their values]");
+    return fmt::format("<{} shared subexpressions; see `recoverdyn generate`>", nodes);
   }
-  std::size_t nodes(const GiNaC::ex& e) const { return ExpressionTape(inputs_, {e}).size() - inputs_.size(); }
+  // Which expressions are not identically zero (exact torus evaluation, symbols sampled too).
+  // Modular evaluation keeps numbers small on deep chains; rational evaluation is the fallback
+  // for constants that have no image mod p (irrational rotation entries).
+  std::vector<bool> nonzero(const std::vector<GiNaC::ex>& es) const {
+    if (auto r = analysis::modular_torus_test(es, coordinates_, parameters_, 8)) return r->nonzero;
+    return torus_identity_test(es, coordinates_, parameters_).nonzero;
+  }
 
  private:
+  std::string print(const GiNaC::ex& e) const { return latex_ ? to_latex(e) : to_text(e); }
   TrigCanonicalizer canon_;
-  std::vector<GiNaC::symbol> inputs_;
+  std::vector<Coordinate> coordinates_;
+  GiNaC::exmap values_;
+  std::vector<GiNaC::symbol> inputs_, parameters_;
   std::size_t max_nodes_;
+  bool latex_;
 };
 
 int run_derive(const DeriveOptions& o) {
   RobotDescription robot = read_robot_description(o.robot);
   apply_overrides(robot, parse_overrides(o.set));
   SymbolicDynamics d = derive_dynamics(robot);
-  Presenter p(d, o.max_nodes);
+  // Spatial chains expand much more per node than planar ones: keep derive interactive.
+  std::size_t max_nodes = o.max_nodes ? o.max_nodes : (robot.geometry == Geometry::planar ? 400 : 150);
+  Presenter p(d, max_nodes, o.latex);
   const unsigned n = static_cast<unsigned>(d.dof());
-  auto show = [&](const GiNaC::ex& e) -> std::string {
-    auto f = p.form(e);
-    if (!f) return fmt::format("<{} shared subexpressions; see `recoverdyn generate`>", p.nodes(e));
-    return o.latex ? to_latex(*f) : to_text(*f);
-  };
+  auto show = [&](const GiNaC::ex& e) { return p.show(e); };
+  // Nonzero Christoffel symbols c_ijk (j <= k), decided once for all of them.
+  std::vector<std::array<unsigned, 3>> index;
+  std::vector<GiNaC::ex> symbols;
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned a = 0; a < n; ++a)
+      for (unsigned b = a; b < n; ++b) {
+        index.push_back({i, a, b});
+        symbols.push_back(d.velocity.christoffel[i][a][b]);
+      }
+  std::vector<bool> christoffel_nonzero = p.nonzero(symbols);
   std::string coordinate_list;
   for (const auto& c : d.coordinates) coordinate_list += (coordinate_list.empty() ? "" : ", ") + c.name;
 
@@ -80,15 +110,13 @@ int run_derive(const DeriveOptions& o) {
       j["H"].push_back(row);
     }
     j["christoffel"] = nlohmann::json::array();
-    for (unsigned i = 0; i < n; ++i)
-      for (unsigned a = 0; a < n; ++a)
-        for (unsigned b = a; b < n; ++b) {
-          const GiNaC::ex& c = d.velocity.christoffel[i][a][b];
-          auto f = p.form(c);
-          if (f && f->is_zero()) continue;
-          j["christoffel"].push_back({{"i", d.coordinates[i].name}, {"j", d.coordinates[a].name},
-                                      {"k", d.coordinates[b].name}, {"expr", show(c)}});
-        }
+    for (std::size_t m = 0; m < index.size(); ++m) {
+      if (!christoffel_nonzero[m]) continue;
+      auto [i, a, b] = index[m];
+      j["christoffel"].push_back({{"i", d.coordinates[i].name}, {"j", d.coordinates[a].name},
+                                  {"k", d.coordinates[b].name}, {"expr", show(symbols[m])}});
+    }
+    j["christoffel_zero_test"] = "exact evaluation at 8 random torus points (mod 2^61-1; Schwartz-Zippel)";
     if (d.free_floating) {
       auto map_json = [&](const GiNaC::matrix& m) {
         nlohmann::json a = nlohmann::json::array();
@@ -137,15 +165,12 @@ int run_derive(const DeriveOptions& o) {
     for (unsigned k = i; k < n; ++k)
       std::cout << fmt::format("  h_{}{}{}{}\n", d.coordinates[i].name, d.coordinates[k].name, eq, show(d.inertia(i, k)));
   std::cout << "\nChristoffel symbols c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i), nonzero ones (j <= k):\n";
-  for (unsigned i = 0; i < n; ++i)
-    for (unsigned a = 0; a < n; ++a)
-      for (unsigned b = a; b < n; ++b) {
-        const GiNaC::ex& c = d.velocity.christoffel[i][a][b];
-        auto f = p.form(c);
-        if (f && f->is_zero()) continue;
-        std::cout << fmt::format("  c_{},{},{}{}{}\n", d.coordinates[i].name, d.coordinates[a].name,
-                                 d.coordinates[b].name, eq, show(c));
-      }
+  for (std::size_t m = 0; m < index.size(); ++m) {
+    if (!christoffel_nonzero[m]) continue;
+    auto [i, a, b] = index[m];
+    std::cout << fmt::format("  c_{},{},{}{}{}\n", d.coordinates[i].name, d.coordinates[a].name, d.coordinates[b].name,
+                             eq, show(symbols[m]));
+  }
   if (d.free_floating) {
     const auto& ff = *d.free_floating;
     std::cout << "\nBase velocity from momentum conservation (zero momentum, base frame):\n";
