@@ -99,6 +99,25 @@ for scenario in "$repo"/robots/scenarios/*.yaml; do
   fi
 done
 
+# ------------------------------------------------------------------ paper 2 (issue 6)
+# Model-based motor PID gains (eqs. 36-39) next to the paper's (40), and the Example 2 motion as a
+# sequence of inertial frames (Fig. 16).
+md "## Paper 2: flexible-joint controllers"
+md ""
+html "<h2>Paper 2: flexible-joint controllers</h2>"
+if "$bin" tune "$repo/robots/np2015_flexible_planar.yaml" > "$out/analysis/np2015_tune.txt" 2>&1; then
+  md "Motor PID gains by pole placement (eqs. 36-39) against the paper's (40): [np2015_tune.txt](analysis/np2015_tune.txt)"
+  html "<p>Motor PID gains (eqs. 36-39) against the paper's (40): <a href=\"analysis/np2015_tune.txt\">np2015_tune.txt</a></p>"
+fi
+md ""
+if [ -f "$out/simulations/np2015_ex2_circle.csv" ] &&
+   "$bin" plot "$out/simulations/np2015_ex2_circle.csv" -o "$out/figures/np2015_ex2_frames" --figures 24 \
+     >> "$out/simulations/np2015_ex2_circle.log" 2>&1; then
+  md "Example 2 motion (Fig. 16), 24 inertial frames: ![Example 2 frames](figures/np2015_ex2_frames_motion.png)"
+  md ""
+  html "<p>Example 2 motion (Fig. 16), 24 inertial frames:<br><img src=\"figures/np2015_ex2_frames_motion.svg\" width=\"800\"></p>"
+fi
+
 {
   echo "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>recoverdyn main job</title>"
   echo "<style>body{font-family:sans-serif;max-width:900px;margin:2em auto}img{border:1px solid #ddd}</style></head><body>"

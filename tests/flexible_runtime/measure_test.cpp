@@ -47,3 +47,45 @@ TEST_CASE("measure: scenario runs", "[.measure]") {
     std::cout << "  max |energy balance| " << worst << "\n";
   }
 }
+
+TEST_CASE("measure: circle reference scan", "[.scan]") {
+  Scenario s = testing::load_flexible_scenario("np2015_ex2_circle");
+  RobotModel model(*s.kernels);
+  for (double start : {-90.0, 0.0, 90.0, 180.0})
+    for (double elbow : {30.0, -30.0, 90.0, -90.0})
+      for (double dir : {1.0, -1.0}) {
+        CirclePath path = s.reference.circle;
+        path.start_angle = start * M_PI / 180;
+        path.revolutions = dir;
+        FreeFloatingPathReference ref(model, path, 0.0, 0.0, 1e-9);
+        Vector guess = s.setup.q0;
+        guess[1] = guess[3] = elbow * M_PI / 180;
+        Vector q0;
+        try {
+          q0 = ref.start_configuration(guess);
+        } catch (const std::exception& e) {
+          continue;
+        }
+        Vector z = ref.initial_state(q0);
+        double worst = 1;
+        bool ok = true;
+        LinkReferenceSample out;
+        const double dt = 0.05;
+        for (double t = 0; t < 100 && ok; t += dt) {
+          Vector k1, k2, k3, k4;
+          ref.state_derivative(t, z, k1);
+          ref.state_derivative(t + dt / 2, z + dt / 2 * k1, k2);
+          ref.state_derivative(t + dt / 2, z + dt / 2 * k2, k3);
+          ref.state_derivative(t + dt, z + dt * k3, k4);
+          z += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+          if (!ref.sample(t, z, out).ok) ok = false;
+          // distance from the dynamic singularity
+          const Matrix J = model.generalized_jacobian(ref.rigid_configuration(z.head(2)));
+          Eigen::Matrix2d Jr;
+          Jr << J(0, 0) + J(0, 2), J(0, 1) + J(0, 3), J(1, 0) + J(1, 2), J(1, 1) + J(1, 3);
+          worst = std::min(worst, std::abs(Jr.determinant()) / (Jr.row(0).norm() * Jr.row(1).norm()));
+        }
+        std::cout << "start " << start << " elbow " << elbow << " dir " << dir << " q0 " << q0.head(2).transpose() * 180 / M_PI
+                  << " ok " << ok << " min measure " << worst << "\n";
+      }
+}
