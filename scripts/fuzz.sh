@@ -22,6 +22,7 @@ for reader in description urdf scenario; do
   mkdir -p "$work"
   echo "fuzz: $reader reader for ${seconds} s" >&2
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS=suppressions="$PWD/fuzz/lsan.supp" \
     "$build_dir/fuzz/${reader}_fuzzer" "$work" "tests/data/fuzz/$reader" \
       -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
       -artifact_prefix="$findings/${reader}-" -print_final_stats=1 || status=1

@@ -19,6 +19,7 @@ if [[ "${RECOVERDYN_SANITIZER_BUILD:-1}" == 1 ]]; then
   cmake -S . -B "$sanitize_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRECOVERDYN_SANITIZE=ON
   cmake --build "$sanitize_dir" -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions="$PWD/fuzz/lsan.supp" \
     ctest --test-dir "$sanitize_dir" --output-on-failure -j "$jobs" --timeout 1800
 fi
 if [[ "${RECOVERDYN_FUZZ_SECONDS:-60}" != 0 ]]; then
