@@ -116,3 +116,11 @@ endif()
 if(RECOVERDYN_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# ---------------------------------------------------------------- benchmarks (bench/README.md)
+include(CMakeDependentOption)
+cmake_dependent_option(RECOVERDYN_BUILD_BENCH "Build the benchmarks in bench/ (Google Benchmark)" ON
+                       "RECOVERDYN_WITH_GENERATOR" OFF)
+if(RECOVERDYN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Markdown tables for bench/README.md from the benchmark outputs.
+  report.py kernels kernels.json     ns/call (medians) per kernel / robot / engine, and each
+                                     peer's time as a multiple of recoverdyn's (x = peer / recoverdyn)
+                                     plus recoverdyn / fastest peer and the issue's MuJoCo targets
+  report.py generator generator.txt  recoverdyn generate vs SymPy: seconds, peak MiB, speed-up"""
+import json
+import sys
+
+KERNELS = ["mass_matrix", "bias", "inverse_dynamics", "forward_dynamics", "full_mass_matrix"]
+ROBOTS = ["pd1991_free_floating", "iiwa7_fixed", "iiwa7_free_floating", "rx90_general"]
+ENGINES = ["recoverdyn", "MuJoCo", "DART", "KDL"]
+# Issue 7: recoverdyn <= this fraction of MuJoCo's time (3x faster than Pinocchio's estimate).
+MUJOCO_TARGET = {"mass_matrix": 0.17, "inverse_dynamics": 0.20, "forward_dynamics": 0.30}
+
+
+def kernels(path):
+    data = json.load(open(path))
+    times = {}
+    for b in data["benchmarks"]:
+        if b.get("aggregate_name", "median") != "median":
+            continue
+        name = b.get("run_name", b["name"]).split("_median")[0]
+        kernel, robot, engine = name.split("/")[:3]
+        scale = {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]]
+        times[(kernel, robot, engine)] = b["real_time"] * scale
+    print("| kernel | robot | recoverdyn ns | MuJoCo ns (x) | DART ns (x) | KDL ns (x) | recoverdyn / fastest peer | recoverdyn / MuJoCo (target) |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    for kernel in KERNELS:
+        for robot in ROBOTS:
+            rd = times.get((kernel, robot, "recoverdyn"))
+            if rd is None:
+                continue
+            cells = [f"{rd:.0f}"]
+            peers = []
+            for engine in ENGINES[1:]:
+                t = times.get((kernel if kernel != "full_mass_matrix" else "mass_matrix", robot, engine))
+                if t is None:
+                    cells.append("-")
+                else:
+                    peers.append(t)
+                    cells.append(f"{t:.0f} ({t / rd:.1f}x)")
+            fastest = f"{rd / min(peers):.2f}" if peers else "-"
+            mj = times.get((kernel if kernel != "full_mass_matrix" else "mass_matrix", robot, "MuJoCo"))
+            target = MUJOCO_TARGET.get(kernel if kernel != "full_mass_matrix" else "mass_matrix")
+            vs = "-"
+            if mj:
+                vs = f"{rd / mj:.2f}" + (f" (<= {target}: {'met' if rd / mj <= target else 'NOT met'})" if target else "")
+            print(f"| {kernel} | {robot} | " + " | ".join(cells) + f" | {fastest} | {vs} |")
+
+
+def generator(path):
+    print("| robot | recoverdyn s | recoverdyn peak MiB | SymPy s | SymPy peak MiB | SymPy / recoverdyn |")
+    print("|---|---:|---:|---:|---:|---:|")
+    for line in open(path):
+        name, rd_s, rd_kb, sp_s, sp_kb = line.split()
+        rd = float(rd_s)
+        mib = lambda kb: f"{int(kb) / 1024:.0f}" if kb.isdigit() else "-"
+        if sp_s.startswith(">"):
+            ratio = f">{float(sp_s[1:]) / max(rd, 0.01):.0f}x"
+        else:
+            ratio = f"{float(sp_s) / max(rd, 0.01):.1f}x"
+        print(f"| {name} | {rd:.2f} | {mib(rd_kb)} | {sp_s} | {mib(sp_kb)} | {ratio} |")
+
+
+if __name__ == "__main__":
+    {"kernels": kernels, "generator": generator}[sys.argv[1]](sys.argv[2])
