@@ -131,7 +131,7 @@ double potential_energy(const double* q, const Parameters& p = Parameters{});
 // Inertia matrix H(q) of H qdd + C qd (+ g) = tau (paper 1 eq. 1). Composite rigid body algorithm.
 //   q [6]: coordinates
 //   H [6 x 6]: joint-space inertia H(q), symmetric
-// Operations: 854 mul, 492 add, 6 div, 12 calls
+// Operations: 161 mul, 143 add, 0 div, 10 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b = C(q, qd) qd (paper 1 eq. 1). Recursive Newton-Euler with zero
@@ -139,7 +139,7 @@ void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{})
 //   q [6]: coordinates
 //   qd [6]: rates
 //   b [6]: C(q, qd) qd
-// Operations: 1164 mul, 687 add, 5 div, 12 calls
+// Operations: 399 mul, 314 add, 0 div, 10 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that
@@ -147,20 +147,20 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [6]: coordinates
 //   qd [6]: rates
 //   C [6 x 6]: C(q, qd)
-// Operations: 7637 mul, 4517 add, 6 div, 12 calls
+// Operations: 878 mul, 1039 add, 0 div, 10 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H(q) qd.
 //   q [6]: coordinates
 //   qd [6]: rates
-// Operations: 886 mul, 459 add, 6 div, 12 calls
+// Operations: 199 mul, 125 add, 0 div, 10 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H(q) qd.
 //   q [6]: coordinates
 //   qd [6]: rates
 //   momentum_vector [6]: H qd
-// Operations: 890 mul, 522 add, 6 div, 12 calls
+// Operations: 197 mul, 173 add, 0 div, 10 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Generalized forces tau = H(q) qdd + C(q, qd) qd (+ g + spring + damping forces), recursive
@@ -169,7 +169,7 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [6]: rates
 //   qdd [6]: accelerations
 //   tau [6]: generalized forces
-// Operations: 1489 mul, 824 add, 6 div, 12 calls
+// Operations: 706 mul, 439 add, 4 div, 10 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd - forces) by an emitted L D L^T of H (no heap).
@@ -178,7 +178,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [6]: rates
 //   tau [6]: generalized forces
 //   qdd [6]: accelerations
-// Operations: 1720 mul, 1030 add, 22 div, 22 calls
+// Operations: 944 mul, 634 add, 16 div, 20 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (fixed base: world).
@@ -208,7 +208,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -222,7 +222,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -245,7 +245,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -259,7 +259,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -282,7 +282,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -296,7 +296,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -319,7 +319,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -333,7 +333,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -356,7 +356,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -370,7 +370,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -393,7 +393,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -407,7 +407,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -430,7 +430,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -444,7 +444,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -467,7 +467,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -481,7 +481,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -504,7 +504,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -518,7 +518,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -541,7 +541,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -555,7 +555,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -578,7 +578,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -592,7 +592,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -615,7 +615,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -629,7 +629,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -652,7 +652,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -666,7 +666,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -689,7 +689,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -703,7 +703,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -726,7 +726,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -740,7 +740,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -763,7 +763,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -777,7 +777,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -800,7 +800,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -814,7 +814,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -837,7 +837,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -851,7 +851,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -874,7 +874,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -888,7 +888,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -911,7 +911,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -925,7 +925,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -948,7 +948,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -962,7 +962,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -985,7 +985,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -999,7 +999,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1022,7 +1022,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -1036,7 +1036,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1059,7 +1059,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -1073,7 +1073,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1096,7 +1096,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
@@ -1110,7 +1110,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1133,7 +1133,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1147,7 +1147,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1170,7 +1170,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1184,7 +1184,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1207,7 +1207,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1221,7 +1221,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1244,7 +1244,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1258,7 +1258,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1281,7 +1281,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1655 mul, 989 add, 15 div, 22 calls
+// Operations: 879 mul, 593 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
@@ -1295,7 +1295,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1690 mul, 1024 add, 15 div, 22 calls
+// Operations: 914 mul, 628 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling

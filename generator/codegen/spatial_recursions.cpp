@@ -41,29 +41,134 @@ SpatialRecursions::Motion SpatialRecursions::bind(const Motion& m, const std::st
 SpatialRecursions::SpatialRecursions(const KinematicModel& model, std::vector<ex> base_twist)
     : model_(model), base_twist_(std::move(base_twist)) {
   const std::size_t n = model.joints.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    V3 z = bind(column(model.joint_axes[k]), "axis");
-    if (model.joints[k].kind == CoordinateKind::prismatic) {
-      axes_.push_back({{0, 0, 0}, z});
-    } else {
-      V3 p = bind(column(model.joint_origins[k]), "pivot");
-      axes_.push_back({z, bind(cross(p, z), "axis")});  // v at the origin of a rotation about (p, z)
+  // Evaluation at q_i = 0 for the first `count` joints: c = 1, s = 0 (revolute), q = 0.
+  auto zero_joints = [&](std::size_t count) {
+    exmap m;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Coordinate& c = model.joints[i];
+      m[c.c] = 1;
+      m[c.s] = 0;
+      m[c.q] = 0;
     }
-  }
-  for (std::size_t k = 0; k < model.bodies.size(); ++k) {
-    const BodyKinematics& b = model.bodies[k];
+    return m;
+  };
+  auto at = [](const matrix& M, const exmap& m) {
+    matrix R(M.rows(), M.cols());
+    for (unsigned i = 0; i < M.rows(); ++i)
+      for (unsigned j = 0; j < M.cols(); ++j) R(i, j) = M(i, j).subs(m).expand();
+    return R;
+  };
+  auto product = [](const matrix& A, const matrix& B) {
+    matrix P = A.mul(B);
+    for (unsigned i = 0; i < P.rows(); ++i)
+      for (unsigned j = 0; j < P.cols(); ++j) P(i, j) = P(i, j).expand();
+    return P;
+  };
+  // Base body: base-frame coordinates, as the base twist is given.
+  {
+    const BodyKinematics& b = model.bodies[0];
     BodyInertia I;
     I.m = b.mass;
     V3 c = bind(column(b.com), "com");
     I.h = bind(scale(c, b.mass), "mc");
     const matrix& Ic = b.inertia;
-    ex cc = bind(dot(c, c), "cc");
-    // A = I_c + m (|c|^2 1 - c c^T), about the base-frame origin.
+    ex cc = dot(c, c);
     I.A = {bind(Ic(0, 0) + b.mass * (cc - c[0] * c[0]), "A"), bind(Ic(1, 1) + b.mass * (cc - c[1] * c[1]), "A"),
            bind(Ic(2, 2) + b.mass * (cc - c[2] * c[2]), "A"),  bind(Ic(0, 1) - b.mass * c[0] * c[1], "A"),
            bind(Ic(0, 2) - b.mass * c[0] * c[2], "A"),         bind(Ic(1, 2) - b.mass * c[1] * c[2], "A")};
     bodies_.push_back(I);
   }
+  for (std::size_t k = 0; k < n; ++k) {
+    const BodyKinematics& b = model.bodies[k + 1];
+    // Placement in the parent frame: depends on q_k only, read at q_0..q_(k-1) = 0.
+    const exmap before = zero_joints(k), all = zero_joints(k + 1);
+    matrix parent_rotation = k == 0 ? matrix{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
+                                    : at(model.bodies[k].rotation, before);
+    matrix parent_origin = k == 0 ? matrix(3, 1) : at(model.bodies[k].origin, before);
+    matrix parent_transpose = parent_rotation.transpose();
+    matrix rotation = product(parent_transpose, at(b.rotation, before));
+    matrix offset = product(parent_transpose, at(b.origin, before).sub(parent_origin));
+    LocalTransform X;
+    for (int i = 0; i < 9; ++i) X.rotation[i] = bind(rotation(i / 3, i % 3), "E");
+    X.offset = bind(column(offset), "r");
+    placements_.push_back(X);
+    // Body-frame constants: the axis, a point on it, the CM and the CM inertia.
+    const matrix R0 = at(b.rotation, all), R0t = R0.transpose(), o0 = at(b.origin, all);
+    V3 z = column(product(R0t, at(model.joint_axes[k], all)));
+    if (model.joints[k].kind == CoordinateKind::prismatic) {
+      axes_.push_back({{0, 0, 0}, z});
+    } else {
+      V3 p = column(product(R0t, at(model.joint_origins[k], all).sub(o0)));
+      V3 pz = cross(p, z);
+      for (ex& e : pz) e = e.expand();
+      axes_.push_back({z, pz});  // v at the origin of a rotation about (p, z)
+    }
+    V3 c = column(product(R0t, at(b.com, all).sub(o0)));
+    const matrix Ic = product(product(R0t, at(b.inertia, all)), R0);
+    BodyInertia I;
+    I.m = b.mass;
+    I.h = bind(scale(c, b.mass), "mc");
+    ex cc = dot(c, c);
+    // A = I_c + m (|c|^2 1 - c c^T), about the link-frame origin.
+    I.A = {bind((Ic(0, 0) + b.mass * (cc - c[0] * c[0])).expand(), "A"),
+           bind((Ic(1, 1) + b.mass * (cc - c[1] * c[1])).expand(), "A"),
+           bind((Ic(2, 2) + b.mass * (cc - c[2] * c[2])).expand(), "A"),
+           bind((Ic(0, 1) - b.mass * c[0] * c[1]).expand(), "A"),
+           bind((Ic(0, 2) - b.mass * c[0] * c[2]).expand(), "A"),
+           bind((Ic(1, 2) - b.mass * c[1] * c[2]).expand(), "A")};
+    bodies_.push_back(I);
+  }
+}
+
+// Velocity of the child frame from the parent's: w_c = E^T w_p, v_c = E^T (v_p + w_p x r).
+SpatialRecursions::Motion SpatialRecursions::to_child(const LocalTransform& X, const Motion& m) {
+  const auto& E = X.rotation;
+  auto transpose_times = [&](const V3& a) {
+    return V3{E[0] * a[0] + E[3] * a[1] + E[6] * a[2], E[1] * a[0] + E[4] * a[1] + E[7] * a[2],
+              E[2] * a[0] + E[5] * a[1] + E[8] * a[2]};
+  };
+  return {transpose_times(m.w), transpose_times(add(m.v, cross(m.w, X.offset)))};
+}
+
+// Force (moment about the child origin, force) to the parent: f_p = E f, n_p = E n + r x f_p.
+SpatialRecursions::Motion SpatialRecursions::to_parent(const LocalTransform& X, const Motion& f) {
+  const auto& E = X.rotation;
+  auto times = [&](const V3& a) {
+    return V3{E[0] * a[0] + E[1] * a[1] + E[2] * a[2], E[3] * a[0] + E[4] * a[1] + E[5] * a[2],
+              E[6] * a[0] + E[7] * a[1] + E[8] * a[2]};
+  };
+  V3 force = bind(times(f.v), "fp");
+  return {add(times(f.w), cross(X.offset, force)), force};
+}
+
+// Spatial inertia about the child origin (child axes) -> about the parent origin (parent axes):
+// h' = E h + m r, A' = E A E^T + 2 (r . E h) 1 - (E h) r^T - r (E h)^T + m (|r|^2 1 - r r^T).
+SpatialRecursions::BodyInertia SpatialRecursions::to_parent(const LocalTransform& X, const BodyInertia& I) {
+  const auto& E = X.rotation;
+  const auto& A = I.A;
+  const ex Af[9] = {A[0], A[3], A[4], A[3], A[1], A[5], A[4], A[5], A[2]};
+  // M = E A (bound), then E A E^T.
+  ex M[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) M[i * 3 + j] = bind(E[i * 3] * Af[j] + E[i * 3 + 1] * Af[3 + j] + E[i * 3 + 2] * Af[6 + j], "EA");
+  auto rotated = [&](int i, int j) { return M[i * 3] * E[j * 3] + M[i * 3 + 1] * E[j * 3 + 1] + M[i * 3 + 2] * E[j * 3 + 2]; };
+  const V3& r = X.offset;
+  V3 Eh = bind(V3{E[0] * I.h[0] + E[1] * I.h[1] + E[2] * I.h[2], E[3] * I.h[0] + E[4] * I.h[1] + E[5] * I.h[2],
+                  E[6] * I.h[0] + E[7] * I.h[1] + E[8] * I.h[2]},
+               "Eh");
+  ex rh = bind(dot(r, Eh), "rh");
+  ex rr = bind(dot(r, r), "rr");
+  auto shift = [&](int i, int j) {
+    ex e = -Eh[i] * r[j] - r[i] * Eh[j] - I.m * r[i] * r[j];
+    if (i == j) e += 2 * rh + I.m * rr;
+    return e;
+  };
+  BodyInertia P;
+  P.m = I.m;
+  P.h = add(Eh, scale(r, I.m));
+  P.A = {rotated(0, 0) + shift(0, 0), rotated(1, 1) + shift(1, 1), rotated(2, 2) + shift(2, 2),
+         rotated(0, 1) + shift(0, 1), rotated(0, 2) + shift(0, 2), rotated(1, 2) + shift(1, 2)};
+  return P;
 }
 
 SpatialRecursions::Motion SpatialRecursions::apply(const BodyInertia& I, const Motion& s) const {
@@ -101,19 +206,29 @@ matrix SpatialRecursions::inertia() {
   const bool floating = !base_twist_.empty();
   std::vector<Motion> base = base_columns();
   const std::size_t nb = base.size(), dim = nb + n;
-  // Composite inertia of bodies j..N, accumulated from the tip.
-  BodyInertia composite{0, {0, 0, 0}, {0, 0, 0, 0, 0, 0}};
-  std::vector<Motion> F(n);
   matrix H(static_cast<unsigned>(dim), static_cast<unsigned>(dim));
+  // Composite inertia of links j..N in link j's frame, accumulated from the tip (CRBA).
+  BodyInertia composite{0, {0, 0, 0}, {0, 0, 0, 0, 0, 0}};
+  std::vector<Motion> base_force(n);  // F_j carried down to the base-frame coordinates
   for (std::size_t j = n; j-- > 0;) {
     const BodyInertia& b = bodies_[j + 1];
     composite.m = bind(composite.m + b.m, "Mc");
     composite.h = bind(add(composite.h, b.h), "hc");
     for (int e = 0; e < 6; ++e) composite.A[e] = bind(composite.A[e] + b.A[e], "Ac");
-    F[j] = bind(apply(composite, axes_[j]), "F");
-    for (std::size_t i = 0; i <= j; ++i) {
-      ex h = dot(axes_[i].w, F[j].w) + dot(axes_[i].v, F[j].v);
-      H(nb + i, nb + j) = H(nb + j, nb + i) = h;
+    // F = I^c_j s_j, carried to the frames of links j-1, ..., 1: H_ij = s_i . F.
+    Motion F = bind(apply(composite, axes_[j]), "F");
+    H(nb + j, nb + j) = dot(axes_[j].w, F.w) + dot(axes_[j].v, F.v);
+    for (std::size_t i = j; i-- > 0;) {
+      F = bind(to_parent(placements_[i + 1], F), "F");
+      H(nb + i, nb + j) = H(nb + j, nb + i) = dot(axes_[i].w, F.w) + dot(axes_[i].v, F.v);
+    }
+    if (floating) base_force[j] = bind(to_parent(placements_[0], F), "F");
+    // Composite of links j..N in the parent's frame, for link j-1 (or the base).
+    if (j > 0 || floating) {
+      BodyInertia moved = to_parent(placements_[j], composite);
+      composite.m = moved.m;
+      composite.h = bind(moved.h, "hc");
+      for (int e = 0; e < 6; ++e) composite.A[e] = bind(moved.A[e], "Ac");
     }
   }
   if (floating) {
@@ -125,7 +240,8 @@ matrix SpatialRecursions::inertia() {
       Motion Fa = apply(composite, base[a]);
       for (std::size_t b = a; b < nb; ++b)
         H(a, b) = H(b, a) = dot(base[b].w, Fa.w) + dot(base[b].v, Fa.v);
-      for (std::size_t j = 0; j < n; ++j) H(a, nb + j) = H(nb + j, a) = dot(base[a].w, F[j].w) + dot(base[a].v, F[j].v);
+      for (std::size_t j = 0; j < n; ++j)
+        H(a, nb + j) = H(nb + j, a) = dot(base[a].w, base_force[j].w) + dot(base[a].v, base_force[j].v);
     }
   }
   return H;
@@ -134,6 +250,7 @@ matrix SpatialRecursions::inertia() {
 std::vector<ex> SpatialRecursions::newton_euler(const std::vector<ex>& qd, const std::vector<ex>& qdd) {
   const std::size_t n = axes_.size();
   std::vector<Motion> base = base_columns();
+  // Base twist in base-frame coordinates; zero base acceleration.
   Motion v{{0, 0, 0}, {0, 0, 0}}, a{{0, 0, 0}, {0, 0, 0}};
   for (std::size_t r = 0; r < base.size(); ++r) {
     v.w = add(v.w, scale(base[r].w, base_twist_[r]));
@@ -153,10 +270,13 @@ std::vector<ex> SpatialRecursions::newton_euler(const std::vector<ex>& qd, const
   for (std::size_t k = 0; k < n; ++k) {
     const Motion& s = axes_[k];
     Motion vs{scale(s.w, qd[k]), scale(s.v, qd[k])};
-    Motion v_next = bind(Motion{add(v.w, vs.w), add(v.v, vs.v)}, "v");
-    // a_k = a_(k-1) + v_k x (s_k qd_k) + s_k qdd_k, (w, u) x (w', u') = (w x w', w x u' + u x w')
-    Motion a_next{add(a.w, add(cross(v_next.w, vs.w), scale(s.w, qdd[k]))),
-                  add(a.v, add(add(cross(v_next.w, vs.v), cross(v_next.v, vs.w)), scale(s.v, qdd[k])))};
+    // Link k's frame: v_k = X_k v_(k-1) + s_k qd_k, a_k = X_k a_(k-1) + v_k x (s_k qd_k) + s_k qdd_k,
+    // (w, u) x (w', u') = (w x w', w x u' + u x w').
+    Motion v_parent = bind(to_child(placements_[k], v), "vp");
+    Motion v_next = bind(Motion{add(v_parent.w, vs.w), add(v_parent.v, vs.v)}, "v");
+    Motion a_parent = bind(to_child(placements_[k], a), "ap");
+    Motion a_next{add(a_parent.w, add(cross(v_next.w, vs.w), scale(s.w, qdd[k]))),
+                  add(a_parent.v, add(add(cross(v_next.w, vs.v), cross(v_next.v, vs.w)), scale(s.v, qdd[k])))};
     a = bind(a_next, "a");
     v = v_next;
     f[k] = bind(body_force(bodies_[k + 1], v, a), "f");
@@ -166,6 +286,7 @@ std::vector<ex> SpatialRecursions::newton_euler(const std::vector<ex>& qd, const
   for (std::size_t k = n; k-- > 0;) {
     F = bind(Motion{add(F.w, f[k].w), add(F.v, f[k].v)}, "Fsum");
     tau[base.size() + k] = dot(axes_[k].w, F.w) + dot(axes_[k].v, F.v);
+    if (k > 0 || !base.empty()) F = bind(to_parent(placements_[k], F), "Fsum");
   }
   if (!base.empty()) {
     F = Motion{add(F.w, f0.w), add(F.v, f0.v)};

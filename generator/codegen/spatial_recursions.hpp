@@ -1,7 +1,13 @@
-// O(n) symbolic recursions over the serial chain, for kernels that are called in loops:
-// everything in base-frame spatial coordinates (angular part first, reference point at the
-// base-frame origin), built as a sequence of bindings so that CSE keeps the recursion
-// structure instead of GiNaC re-flattening every partial sum.
+// O(n) symbolic recursions over the serial chain, for kernels that are called in loops, in
+// LINK-LOCAL frames (Featherstone's spatial algebra; Khalil's customized Newton-Euler): every
+// body's quantities are expressed in its own frame, where its inertia is a constant and the
+// parent-to-child transform depends on its own joint only (a constant placement times the joint
+// rotation, with exact zeros and ones that GiNaC folds away). The link-local data are read off
+// the base-frame kinematic model exactly: R_(k-1)^T R_k depends on q_k only, so it is evaluated
+// at q_1 = ... = q_(k-1) = 0 (c = 1, s = 0), an exact torus point. Results are reported in the
+// conventions of the base frame (angular part first, reference point at the base-frame origin)
+// for the base rows; joint rows s_k . f_k are frame-invariant. Built as a sequence of bindings
+// so that CSE keeps the recursion structure instead of GiNaC re-flattening every partial sum.
 //   composite rigid body algorithm   H_ij = s_i^T I^c_max(i,j) s_j, I^c_j = inertia of bodies j..N
 //                                    (free-floating: base columns S_b, H_bb = S_b^T I^c_0 S_b)
 //   recursive Newton-Euler           tau = RNEA(q, qd, qdd): v_k = v_(k-1) + s_k qd_k,
@@ -62,13 +68,23 @@ class SpatialRecursions {
   Motion bind(const Motion& m, const std::string& stem);
   Motion apply(const BodyInertia& I, const Motion& s) const;  // momentum (angular, linear)
   std::vector<Motion> base_columns() const;
+  // Link k's placement in its parent's frame (parent of link 1: the base-frame coordinates):
+  // x_parent = rotation x_child + offset.
+  struct LocalTransform {
+    std::array<GiNaC::ex, 9> rotation;  // row-major, child axes -> parent axes
+    V3 offset;                          // child origin, parent coordinates
+  };
+  Motion to_child(const LocalTransform& X, const Motion& m);       // motion vector, parent -> child
+  Motion to_parent(const LocalTransform& X, const Motion& f);      // force vector, child -> parent
+  BodyInertia to_parent(const LocalTransform& X, const BodyInertia& I);
 
   const KinematicModel& model_;
   std::vector<GiNaC::ex> base_twist_;
   Bindings bindings_;
   int counter_ = 0;
-  std::vector<Motion> axes_;          // s_k, joint k (0-based)
-  std::vector<BodyInertia> bodies_;   // [0] base, [k] link k
+  std::vector<Motion> axes_;          // s_k, joint k (0-based), in link k's frame
+  std::vector<BodyInertia> bodies_;   // [0] base (base-frame coordinates), [k] link k (its own frame)
+  std::vector<LocalTransform> placements_;  // [k]: link k+1 in its parent's frame
   GiNaC::ex kinetic_energy_ = 0;
 };
 
