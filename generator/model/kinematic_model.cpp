@@ -15,12 +15,14 @@ matrix mat(const ex& e) { return ex_to<matrix>(e.evalm()); }
 
 // Exact (cos, sin) of an exact angle.
 std::pair<ex, ex> exact_cos_sin(const ex& angle) {
+  // GiNaC evaluates cos/sin of rational multiples of pi exactly where a closed form exists
+  // (quarter turns, pi/3, pi/6, ...); keep those when they come out as algebraic numbers.
   ex q = angle / Pi;
   if (is_a<numeric>(q) && ex_to<numeric>(q).is_rational()) {
-    numeric k = ex_to<numeric>(q * 4);
-    if (k.is_integer()) return {cos(angle), sin(angle)};  // GiNaC evaluates these exactly
+    ex c = cos(angle), s = sin(angle);
+    if (!c.has(cos(wild())) && !s.has(sin(wild()))) return {c, s};
   }
-  if (!is_a<numeric>(angle)) throw std::invalid_argument("rotation angles must be numbers");
+  if (!is_a<numeric>(angle.evalf())) throw std::invalid_argument("rotation angles must be numbers");
   // Rational point of the unit circle closest to the angle: t = tan(angle/2) as a rational.
   long double a = ex_to<numeric>(angle.evalf()).to_double();
   long double t = std::tan(a / 2);

@@ -163,6 +163,10 @@ void Reader::read_robot(const YAML::Node& root) {
   std::filesystem::path path(given);
   if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
   s_.robot_file = path.lexically_normal().string();
+  std::error_code ec;
+  if (std::filesystem::exists(s_.robot_file, ec) && !std::filesystem::is_regular_file(s_.robot_file, ec))
+    // a directory or a device is no description (and /dev/zero would never end)
+    fail(node, "robot", "robot description '" + s_.robot_file + "' is not a regular file (paths are relative to the scenario file)");
   std::ifstream in(s_.robot_file);
   if (!in) fail(node, "robot", "cannot open robot description '" + s_.robot_file + "' (paths are relative to the scenario file)");
   YAML::Node robot;
