@@ -1,8 +1,14 @@
 // recoverdyn analyze ROBOT.yaml [--failed NAME[,NAME...]] [--json | --markdown] [--set name=value]:
 // the exact failure-recoverability analysis of paper 1 (generator/analysis).
+#include "generator/analysis/decoupling_figure.hpp"
+#include "generator/analysis/decoupling_matrix.hpp"
 #include "generator/analysis/report.hpp"
+#include "generator/symbolic/trig_canonical.hpp"
 #include "generator/cli/cli_common.hpp"
 #include "generator/description/description_reader.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <iostream>
 #include <memory>
@@ -16,6 +22,7 @@ struct AnalyzeOptions {
   std::string robot;
   std::vector<std::string> failed;  // each occurrence: one failure set "q1" or "q1,q2"
   bool json = false;
+  std::string figures;
   bool markdown = false;
   std::vector<std::string> set;
 };
@@ -40,8 +47,63 @@ int run_analyze(const AnalyzeOptions& o) {
   std::vector<std::vector<std::string>> sets;
   for (const auto& f : o.failed) sets.push_back(split_names(f));
   analysis::AnalysisReport report = analysis::analyze_failures(robot, sets);
-  std::cout << (o.json ? analysis::render_json(report)
-                       : o.markdown ? analysis::render_markdown(report) : analysis::render_text(report));
+  std::string rendered = o.json ? analysis::render_json(report)
+                                : o.markdown ? analysis::render_markdown(report) : analysis::render_text(report);
+  if (!robot.flexible()) {
+    std::cout << rendered;
+    return 0;
+  }
+  // Flexible joints (paper 2): structure of H_q,theta_m and the decoupling matrix A(q) (44a, 47).
+  SymbolicDynamics dynamics = derive_dynamics(robot);
+  DecouplingAnalysis dec = analyze_decoupling(dynamics);
+  TrigCanonicalizer canon(dynamics.coordinates);
+  auto text = [&](const GiNaC::ex& e) { return to_text(canon.to_trig_functions(e)); };
+  std::string singular = dec.a20 ? "a20*cos(q1+q2) + a21*cos(q2) + a22 = 0 with a20 = " + to_text(*dec.a20) +
+                                       ", a21 = " + to_text(*dec.a21) + ", a22 = " + to_text(*dec.a22)
+                                 : dec.singular_set;
+  std::vector<std::string> figures;
+  if (!o.figures.empty()) figures = write_decoupling_figure(dynamics, dec, o.figures, robot.name + "_decoupling");
+  if (o.json) {
+    nlohmann::json j = nlohmann::json::parse(rendered);
+    nlohmann::json d;
+    // det A = (-1)^N det H_q,theta_m / (det S det H_theta_m,theta_m); S and H_theta_m,theta_m are
+    // positive definite, so only the coupling determinant decides where A is singular.
+    const std::size_t joints = robot.links.size();
+    d["determinant"] = std::string(joints % 2 ? "-" : "") + "(" + text(dec.determinant) + ")/(det(S)*det(H_theta_m_theta_m))";
+    d["coupling_determinant"] = text(dec.determinant);
+    d["determinant_method"] = dec.determinant_method;
+    d["singular_set"] = dec.a20 ? "a20*cos(q1+q2)+a21*cos(q2)+a22 = 0" : dec.singular_set;
+    d["singular_factors"] = nlohmann::json::array();
+    for (const auto& f : dec.singular_factors) d["singular_factors"].push_back(text(f) + " = 0");
+    if (dec.a20) {
+      d["a20"] = *dec.a20_value;
+      d["a21"] = *dec.a21_value;
+      d["a22"] = *dec.a22_value;
+      d["a20_exact"] = to_text(*dec.a20);
+      d["a21_exact"] = to_text(*dec.a21);
+      d["a22_exact"] = to_text(*dec.a22);
+    }
+    d["coupling_strictly_upper_triangular"] = dec.structure.coupling_strictly_upper_triangular;
+    d["triangularity_method"] = dec.structure.triangularity_method;
+    d["equations"] = {"(31a)/(31b) structure of H_q,theta_m", "(44a), (44c) A = -S^-1 H_q,theta_m H_theta_m,theta_m^-1",
+                      "(47) det A = 0 <=> 0D2* = 0"};
+    if (!figures.empty()) d["figures"] = figures;
+    j["decoupling"] = d;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::ostringstream extra;
+  const char* h = o.markdown ? "\n## Flexible joints (paper 2)\n\n" : "\nFlexible joints (paper 2)\n";
+  extra << h;
+  extra << "  H_q,theta_m strictly upper triangular (eq. 31a): " << (dec.structure.coupling_strictly_upper_triangular ? "yes" : "no (eq. 31b)")
+        << " [" << dec.structure.triangularity_method << "]\n";
+  extra << "  det A(q) (A = -S^-1 H_q,theta_m H_theta_m,theta_m^-1, eqs. 44a, 44c): det H_q,theta_m = " << text(dec.determinant) << "\n"
+        << "    [" << dec.determinant_method << "]\n";
+  extra << "  static feedback linearization (45) is singular where (eq. 47): " << singular << "\n";
+  if (dec.a20)
+    extra << fmt::format("    numerically a20* = {:.6g}, a21* = {:.6g}, a22* = {:.6g}\n", *dec.a20_value, *dec.a21_value, *dec.a22_value);
+  for (const auto& f : figures) extra << "  figure: " << f << "\n";
+  std::cout << rendered << extra.str();
   return 0;
 }
 
@@ -56,6 +118,7 @@ void register_analyze(CLI::App& app, CommandRunner& run) {
   sub->add_flag("--json", o->json, "print one JSON object (schema recoverdyn.analyze/1)");
   sub->add_flag("--markdown", o->markdown, "print Markdown with LaTeX formulas");
   sub->add_option("--set", o->set, "override symbol defaults: name=value[,name=value]");
+  sub->add_option("--figures", o->figures, "flexible joints: write the det A = 0 figure (paper 2 Fig. 10) into this folder");
   sub->callback([o, &run] { run = [o] { return run_analyze(*o); }; });
 }
 
