@@ -52,7 +52,7 @@ void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{})
 //   q [7]: coordinates
 //   qd [7]: rates
 //   b [7]: C(q, qd) qd
-// Operations: 495 mul, 366 add, 0 div, 12 calls
+// Operations: 388 mul, 295 add, 0 div, 12 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that
@@ -77,12 +77,12 @@ double kinetic_energy(const double* q, const double* qd, const Parameters& p = P
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Generalized forces tau = H(q) qdd + C(q, qd) qd (+ g + spring + damping forces), recursive
-// Newton-Euler.
+// Newton-Euler (gravity as the base acceleration -g).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   qdd [7]: accelerations
 //   tau [7]: generalized forces
-// Operations: 635 mul, 429 add, 0 div, 12 calls
+// Operations: 405 mul, 315 add, 0 div, 12 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd - forces) by an emitted L D L^T of H (no heap).
@@ -91,7 +91,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [7]: rates
 //   tau [7]: generalized forces
 //   qdd [7]: accelerations
-// Operations: 962 mul, 708 add, 14 div, 22 calls
+// Operations: 855 mul, 637 add, 14 div, 22 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (fixed base: world).
@@ -121,7 +121,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -135,7 +135,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -158,7 +158,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -172,7 +172,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -195,7 +195,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -209,7 +209,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -232,7 +232,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -246,7 +246,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -269,7 +269,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -283,7 +283,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -306,7 +306,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q7 sacrificed: tau~ =
@@ -320,7 +320,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q1 through the coupling
@@ -343,7 +343,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -357,7 +357,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -380,7 +380,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -394,7 +394,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -417,7 +417,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -431,7 +431,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -454,7 +454,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -468,7 +468,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -491,7 +491,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -505,7 +505,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -528,7 +528,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q7 sacrificed: tau~ =
@@ -542,7 +542,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q2 through the coupling
@@ -565,7 +565,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -579,7 +579,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -602,7 +602,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -616,7 +616,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -639,7 +639,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -653,7 +653,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -676,7 +676,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -690,7 +690,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -713,7 +713,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -727,7 +727,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -750,7 +750,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q7 sacrificed: tau~ =
@@ -764,7 +764,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q3 through the coupling
@@ -787,7 +787,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -801,7 +801,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -824,7 +824,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -838,7 +838,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -861,7 +861,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -875,7 +875,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -898,7 +898,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -912,7 +912,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -935,7 +935,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -949,7 +949,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -972,7 +972,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q7 sacrificed: tau~ =
@@ -986,7 +986,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q4 through the coupling
@@ -1009,7 +1009,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -1023,7 +1023,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -1046,7 +1046,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -1060,7 +1060,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1083,7 +1083,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -1097,7 +1097,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1120,7 +1120,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -1134,7 +1134,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1157,7 +1157,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
@@ -1171,7 +1171,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1194,7 +1194,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q7 sacrificed: tau~ =
@@ -1208,7 +1208,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q5 through the coupling
@@ -1231,7 +1231,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1245,7 +1245,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1268,7 +1268,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1282,7 +1282,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1305,7 +1305,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1319,7 +1319,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1342,7 +1342,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1356,7 +1356,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1379,7 +1379,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
@@ -1393,7 +1393,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling
@@ -1416,7 +1416,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q7 sacrificed: tau~ =
@@ -1430,7 +1430,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q6 through the coupling
@@ -1453,7 +1453,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q1 sacrificed: tau~ =
@@ -1467,7 +1467,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q7 through the coupling
@@ -1490,7 +1490,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q2 sacrificed: tau~ =
@@ -1504,7 +1504,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q7 through the coupling
@@ -1527,7 +1527,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q3 sacrificed: tau~ =
@@ -1541,7 +1541,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q7 through the coupling
@@ -1564,7 +1564,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q4 sacrificed: tau~ =
@@ -1578,7 +1578,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q7 through the coupling
@@ -1601,7 +1601,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q5 sacrificed: tau~ =
@@ -1615,7 +1615,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q7 through the coupling
@@ -1638,7 +1638,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 864 mul, 645 add, 6 div, 22 calls
+// Operations: 757 mul, 574 add, 6 div, 22 calls
 Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q6 sacrificed: tau~ =
@@ -1652,7 +1652,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 912 mul, 693 add, 6 div, 22 calls
+// Operations: 805 mul, 622 add, 6 div, 22 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q7 through the coupling

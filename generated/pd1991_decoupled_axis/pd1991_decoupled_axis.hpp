@@ -47,7 +47,7 @@ void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{})
 //   q [3]: coordinates
 //   qd [3]: rates
 //   b [3]: C(q, qd) qd
-// Operations: 98 mul, 71 add, 0 div, 4 calls
+// Operations: 90 mul, 63 add, 0 div, 4 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that
@@ -83,7 +83,7 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [3]: rates
 //   qdd [3]: accelerations
 //   tau [3]: generalized forces
-// Operations: 111 mul, 84 add, 0 div, 4 calls
+// Operations: 99 mul, 75 add, 0 div, 4 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd
@@ -92,7 +92,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [3]: rates
 //   tau [3]: generalized forces
 //   qdd [3]: accelerations
-// Operations: 148 mul, 113 add, 6 div, 4 calls
+// Operations: 140 mul, 105 add, 6 div, 4 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (fixed base: world).
@@ -122,7 +122,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+// Operations: 130 mul, 98 add, 2 div, 4 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -136,7 +136,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 146 mul, 114 add, 2 div, 4 calls
+// Operations: 138 mul, 106 add, 2 div, 4 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -159,7 +159,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+// Operations: 130 mul, 98 add, 2 div, 4 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -173,7 +173,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 146 mul, 114 add, 2 div, 4 calls
+// Operations: 138 mul, 106 add, 2 div, 4 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -196,7 +196,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+// Operations: 130 mul, 98 add, 2 div, 4 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -210,7 +210,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 146 mul, 114 add, 2 div, 4 calls
+// Operations: 138 mul, 106 add, 2 div, 4 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -233,7 +233,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+// Operations: 130 mul, 98 add, 2 div, 4 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -247,7 +247,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 146 mul, 114 add, 2 div, 4 calls
+// Operations: 138 mul, 106 add, 2 div, 4 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -270,7 +270,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+// Operations: 130 mul, 98 add, 2 div, 4 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -284,7 +284,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 146 mul, 114 add, 2 div, 4 calls
+// Operations: 138 mul, 106 add, 2 div, 4 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -307,7 +307,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+// Operations: 130 mul, 98 add, 2 div, 4 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -321,7 +321,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 146 mul, 114 add, 2 div, 4 calls
+// Operations: 138 mul, 106 add, 2 div, 4 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling

@@ -153,7 +153,7 @@ void inertia_derivatives(const double* q, double* H, double* dH, const Parameter
 }
 
 // H(q) and b = C(q, qd) qd from one program (shared subexpressions).
-// Operations: 29 mul, 15 add, 0 div, 2 calls
+// Operations: 23 mul, 11 add, 0 div, 2 calls
 void inertia_and_bias(const double* q, const double* qd, double* H, double* b, const Parameters& p) {
   const double c_q2 = std::cos(q[1]);
   const double s_q2 = std::sin(q[1]);
@@ -174,35 +174,26 @@ void inertia_and_bias(const double* q, const double* qd, double* H, double* b, c
   const double t14 = t2 + t13;
   const double t15 = t11 + t8;
   const double t16 = qd[0] + qd[1];
-  const double t17 = qd[0] * s_q2 * t3;
-  const double t18 = t17 * p.m2;
-  const double t19 = t16 * t18;
-  const double t20 = t17 * qd[1];
+  const double t17 = t16 * t16;
+  const double t18 = t17 * t9;
+  const double t19 = qd[0] * qd[0];
+  const double t20 = c_q2 * t3 * t19;
   const double t21 = t20 * p.m2;
-  const double t22 = t19 - t21;
-  const double t23 = c_q2 * t22;
-  const double t24 = qd[0] * c_q2 * t3;
-  const double t25 = qd[1] * t24;
-  const double t26 = p.m2 * t25;
-  const double t27 = p.m2 * t24;
-  const double t28 = t16 * t9;
-  const double t29 = t27 + t28;
-  const double t30 = t16 * t29;
-  const double t31 = t26 - t30;
-  const double t32 = s_q2 * t31;
-  const double t33 = t23 + t32;
-  const double t34 = t33 * t3;
-  const double t35 = t17 * t29;
-  const double t36 = t18 * t24;
-  const double t37 = t20 * t9;
-  const double t38 = t35 - t36 - t37;
-  const double t39 = t34 + t38;
+  const double t22 = t18 + t21;
+  const double t23 = s_q2 * t22;
+  const double t24 = s_q2 * t3 * t19;
+  const double t25 = p.m2 * t24;
+  const double t26 = t25 * c_q2;
+  const double t27 = t23 - t26;
+  const double t28 = t27 * t3;
+  const double t29 = t9 * t24;
+  const double t30 = t28 - t29;
   H[0] = t14;
   H[1] = t15;
   H[2] = t15;
   H[3] = t8;
-  b[0] = t39;
-  b[1] = t38;
+  b[0] = -t30;
+  b[1] = t29;
 }
 
 }  // namespace
@@ -237,33 +228,24 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p) {
   const double c_q2 = std::cos(q[1]);
   const double s_q2 = std::sin(q[1]);
   const double t0 = qd[0] + qd[1];
-  const double t1 = p.l1 + p.r1;
-  const double t2 = qd[0] * s_q2 * t1;
-  const double t3 = t2 * p.m2;
-  const double t4 = t0 * t3;
-  const double t5 = t2 * qd[1];
-  const double t6 = t5 * p.m2;
-  const double t7 = t4 - t6;
-  const double t8 = c_q2 * t7;
-  const double t9 = qd[0] * c_q2 * t1;
-  const double t10 = qd[1] * t9;
+  const double t1 = t0 * t0;
+  const double t2 = p.m2 * p.l2;
+  const double t3 = t1 * t2;
+  const double t4 = p.l1 + p.r1;
+  const double t5 = qd[0] * qd[0];
+  const double t6 = c_q2 * t4 * t5;
+  const double t7 = t6 * p.m2;
+  const double t8 = t3 + t7;
+  const double t9 = s_q2 * t8;
+  const double t10 = s_q2 * t4 * t5;
   const double t11 = p.m2 * t10;
-  const double t12 = p.m2 * t9;
-  const double t13 = p.m2 * p.l2;
-  const double t14 = t0 * t13;
-  const double t15 = t12 + t14;
-  const double t16 = t0 * t15;
-  const double t17 = t11 - t16;
-  const double t18 = s_q2 * t17;
-  const double t19 = t8 + t18;
-  const double t20 = t19 * t1;
-  const double t21 = t2 * t15;
-  const double t22 = t3 * t9;
-  const double t23 = t5 * t13;
-  const double t24 = t21 - t22 - t23;
-  const double t25 = t20 + t24;
-  b[0] = t25;
-  b[1] = t24;
+  const double t12 = t11 * c_q2;
+  const double t13 = t9 - t12;
+  const double t14 = t13 * t4;
+  const double t15 = t2 * t10;
+  const double t16 = t14 - t15;
+  b[0] = -t16;
+  b[1] = t15;
 }
 
 // coriolis_matrix: see the header.
@@ -354,49 +336,42 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p) {
   const double c_q2 = std::cos(q[1]);
   const double s_q2 = std::sin(q[1]);
-  const double t0 = p.l1 * p.l1;
-  const double t1 = p.m1 * t0;
-  const double t2 = p.I1 + t1;
-  const double t3 = qdd[0] * t2;
-  const double t4 = p.l1 + p.r1;
-  const double t5 = qd[0] * s_q2 * t4;
-  const double t6 = t5 * qd[1];
-  const double t7 = qdd[0] * c_q2 * t4;
-  const double t8 = t6 - t7;
-  const double t9 = t8 * p.m2;
-  const double t10 = qd[0] + qd[1];
-  const double t11 = t5 * p.m2;
-  const double t12 = t10 * t11;
-  const double t13 = p.m2 * p.l2;
-  const double t14 = qdd[0] + qdd[1];
-  const double t15 = t13 * t14;
-  const double t16 = t9 - t12 - t15;
-  const double t17 = c_q2 * t16;
-  const double t18 = qdd[0] * s_q2 * t4;
-  const double t19 = qd[0] * c_q2 * t4;
-  const double t20 = qd[1] * t19;
-  const double t21 = t18 + t20;
-  const double t22 = p.m2 * t21;
-  const double t23 = p.m2 * t19;
-  const double t24 = t10 * t13;
-  const double t25 = t23 + t24;
-  const double t26 = t10 * t25;
-  const double t27 = t22 - t26;
-  const double t28 = s_q2 * t27;
-  const double t29 = t17 - t28;
-  const double t30 = t29 * t4;
-  const double t31 = t5 * t25;
-  const double t32 = t13 * t8;
-  const double t33 = p.l2 * p.l2;
-  const double t34 = p.m2 * t33;
-  const double t35 = p.I2 + t34;
-  const double t36 = t14 * t35;
-  const double t37 = t11 * t19;
-  const double t38 = t31 - t32 + t36 - t37;
-  const double t39 = t30 - t38;
-  const double t40 = t3 - t39;
-  tau[0] = t40;
-  tau[1] = t38;
+  const double t0 = qdd[0] + qdd[1];
+  const double t1 = p.l2 * p.l2;
+  const double t2 = p.m2 * t1;
+  const double t3 = p.I2 + t2;
+  const double t4 = t0 * t3;
+  const double t5 = p.l1 + p.r1;
+  const double t6 = qdd[0] * c_q2 * t5;
+  const double t7 = qd[0] * qd[0];
+  const double t8 = s_q2 * t5 * t7;
+  const double t9 = t6 + t8;
+  const double t10 = p.m2 * p.l2;
+  const double t11 = t9 * t10;
+  const double t12 = t4 + t11;
+  const double t13 = qd[0] + qd[1];
+  const double t14 = t13 * t13;
+  const double t15 = t14 * t10;
+  const double t16 = qdd[0] * s_q2 * t5;
+  const double t17 = c_q2 * t5 * t7;
+  const double t18 = t16 - t17;
+  const double t19 = p.m2 * t18;
+  const double t20 = t15 - t19;
+  const double t21 = s_q2 * t20;
+  const double t22 = t9 * p.m2;
+  const double t23 = t10 * t0;
+  const double t24 = t22 + t23;
+  const double t25 = c_q2 * t24;
+  const double t26 = t21 - t25;
+  const double t27 = t5 * t26;
+  const double t28 = t12 - t27;
+  const double t29 = p.l1 * p.l1;
+  const double t30 = p.m1 * t29;
+  const double t31 = p.I1 + t30;
+  const double t32 = qdd[0] * t31;
+  const double t33 = t28 + t32;
+  tau[0] = t33;
+  tau[1] = t12;
 }
 
 // forward_dynamics: see the header.

@@ -49,7 +49,7 @@ void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{})
 //   q [2]: coordinates
 //   qd [2]: rates
 //   b [2]: C(q, qd) qd
-// Operations: 20 mul, 9 add, 0 div, 2 calls
+// Operations: 14 mul, 5 add, 0 div, 2 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that
@@ -85,7 +85,7 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [2]: rates
 //   qdd [2]: accelerations
 //   tau [2]: generalized forces
-// Operations: 31 mul, 17 add, 0 div, 2 calls
+// Operations: 25 mul, 13 add, 0 div, 2 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd
@@ -94,7 +94,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [2]: rates
 //   tau [2]: generalized forces
 //   qdd [2]: accelerations
-// Operations: 34 mul, 20 add, 4 div, 2 calls
+// Operations: 28 mul, 16 add, 4 div, 2 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (fixed base: world).
@@ -124,7 +124,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 31 mul, 17 add, 1 div, 2 calls
+// Operations: 25 mul, 13 add, 1 div, 2 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -138,7 +138,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 34 mul, 20 add, 1 div, 2 calls
+// Operations: 28 mul, 16 add, 1 div, 2 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -161,7 +161,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 31 mul, 17 add, 1 div, 2 calls
+// Operations: 25 mul, 13 add, 1 div, 2 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -175,7 +175,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 34 mul, 20 add, 1 div, 2 calls
+// Operations: 28 mul, 16 add, 1 div, 2 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling

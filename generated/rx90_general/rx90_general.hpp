@@ -139,7 +139,7 @@ void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{})
 //   q [6]: coordinates
 //   qd [6]: rates
 //   b [6]: C(q, qd) qd
-// Operations: 399 mul, 314 add, 0 div, 10 calls
+// Operations: 315 mul, 258 add, 0 div, 10 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that
@@ -164,13 +164,23 @@ double kinetic_energy(const double* q, const double* qd, const Parameters& p = P
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Generalized forces tau = H(q) qdd + C(q, qd) qd (+ g + spring + damping forces), recursive
-// Newton-Euler.
+// Newton-Euler (gravity as the base acceleration -g).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   qdd [6]: accelerations
 //   tau [6]: generalized forces
-// Operations: 706 mul, 439 add, 4 div, 10 calls
+// Operations: 330 mul, 282 add, 0 div, 10 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
+
+// Joint torques with the drive and load data (Khalil's customized Newton-Euler in link frames): tau
+// = H qdd + C qd + g - J^T w_ext + IA qdd + FV qd + FS sign(qd), w_ext the environment's wrench on
+// a link (link frame, force then moment).
+//   q [6]: coordinates
+//   qd [6]: rates
+//   qdd [6]: accelerations
+//   tau [6]: joint torques
+// Operations: 342 mul, 306 add, 0 div, 10 calls
+void inverse_dynamics_with_drives(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd - forces) by an emitted L D L^T of H (no heap).
 // Status::singular (qdd = 0) when H is not positive definite numerically.
@@ -178,7 +188,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [6]: rates
 //   tau [6]: generalized forces
 //   qdd [6]: accelerations
-// Operations: 944 mul, 634 add, 16 div, 20 calls
+// Operations: 860 mul, 578 add, 16 div, 20 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (fixed base: world).
@@ -208,7 +218,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -222,7 +232,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -245,7 +255,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -259,7 +269,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -282,7 +292,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -296,7 +306,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -319,7 +329,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -333,7 +343,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -356,7 +366,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -370,7 +380,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -393,7 +403,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -407,7 +417,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -430,7 +440,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -444,7 +454,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -467,7 +477,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -481,7 +491,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -504,7 +514,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -518,7 +528,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -541,7 +551,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -555,7 +565,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -578,7 +588,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -592,7 +602,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -615,7 +625,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -629,7 +639,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -652,7 +662,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -666,7 +676,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -689,7 +699,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -703,7 +713,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -726,7 +736,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -740,7 +750,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -763,7 +773,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -777,7 +787,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -800,7 +810,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -814,7 +824,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -837,7 +847,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -851,7 +861,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -874,7 +884,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -888,7 +898,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -911,7 +921,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -925,7 +935,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -948,7 +958,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -962,7 +972,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -985,7 +995,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -999,7 +1009,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1022,7 +1032,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -1036,7 +1046,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1059,7 +1069,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -1073,7 +1083,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1096,7 +1106,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
@@ -1110,7 +1120,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1133,7 +1143,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1147,7 +1157,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1170,7 +1180,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1184,7 +1194,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1207,7 +1217,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1221,7 +1231,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1244,7 +1254,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1258,7 +1268,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1281,7 +1291,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 879 mul, 593 add, 9 div, 20 calls
+// Operations: 795 mul, 537 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
@@ -1295,7 +1305,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 914 mul, 628 add, 9 div, 20 calls
+// Operations: 830 mul, 572 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling
@@ -1333,6 +1343,9 @@ inline void momentum(const std::array<double, 6>& q, const std::array<double, 6>
 }
 inline void inverse_dynamics(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& qdd, std::array<double, 6>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);
+}
+inline void inverse_dynamics_with_drives(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& qdd, std::array<double, 6>& tau, const Parameters& p = Parameters{}) {
+  return inverse_dynamics_with_drives(q.data(), qd.data(), qdd.data(), tau.data(), p);
 }
 inline Status forward_dynamics(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& tau, std::array<double, 6>& qdd, const Parameters& p = Parameters{}) {
   return forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), p);

@@ -32,6 +32,9 @@ inline void momentum(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<d
 inline void inverse_dynamics(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, const Eigen::Matrix<double, 6, 1>& qdd, Eigen::Matrix<double, 6, 1>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);
 }
+inline void inverse_dynamics_with_drives(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, const Eigen::Matrix<double, 6, 1>& qdd, Eigen::Matrix<double, 6, 1>& tau, const Parameters& p = Parameters{}) {
+  return inverse_dynamics_with_drives(q.data(), qd.data(), qdd.data(), tau.data(), p);
+}
 inline Status forward_dynamics(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, const Eigen::Matrix<double, 6, 1>& tau, Eigen::Matrix<double, 6, 1>& qdd, const Parameters& p = Parameters{}) {
   return forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), p);
 }

@@ -51,7 +51,7 @@ void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{})
 //   q [6]: coordinates
 //   qd [6]: rates
 //   b [6]: C(q, qd) qd
-// Operations: 342 mul, 242 add, 0 div, 10 calls
+// Operations: 272 mul, 184 add, 0 div, 10 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that
@@ -76,12 +76,12 @@ double kinetic_energy(const double* q, const double* qd, const Parameters& p = P
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Generalized forces tau = H(q) qdd + C(q, qd) qd (+ g + spring + damping forces), recursive
-// Newton-Euler.
+// Newton-Euler (gravity as the base acceleration -g).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   qdd [6]: accelerations
 //   tau [6]: generalized forces
-// Operations: 431 mul, 293 add, 0 div, 10 calls
+// Operations: 292 mul, 207 add, 0 div, 10 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd - forces) by an emitted L D L^T of H (no heap).
@@ -90,7 +90,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [6]: rates
 //   tau [6]: generalized forces
 //   qdd [6]: accelerations
-// Operations: 628 mul, 454 add, 12 div, 18 calls
+// Operations: 558 mul, 396 add, 12 div, 18 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (fixed base: world).
@@ -120,7 +120,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -134,7 +134,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -157,7 +157,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -171,7 +171,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -194,7 +194,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -208,7 +208,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -231,7 +231,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -245,7 +245,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -268,7 +268,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -282,7 +282,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -305,7 +305,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -319,7 +319,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -342,7 +342,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -356,7 +356,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -379,7 +379,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -393,7 +393,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -416,7 +416,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -430,7 +430,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -453,7 +453,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -467,7 +467,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -490,7 +490,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -504,7 +504,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -527,7 +527,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -541,7 +541,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -564,7 +564,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -578,7 +578,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -601,7 +601,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -615,7 +615,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -638,7 +638,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -652,7 +652,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -675,7 +675,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -689,7 +689,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -712,7 +712,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -726,7 +726,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -749,7 +749,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -763,7 +763,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -786,7 +786,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -800,7 +800,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -823,7 +823,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -837,7 +837,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -860,7 +860,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -874,7 +874,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -897,7 +897,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -911,7 +911,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -934,7 +934,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -948,7 +948,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -971,7 +971,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -985,7 +985,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1008,7 +1008,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1022,7 +1022,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1045,7 +1045,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1059,7 +1059,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1082,7 +1082,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1096,7 +1096,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1119,7 +1119,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 563 mul, 413 add, 5 div, 18 calls
+// Operations: 493 mul, 355 add, 5 div, 18 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1133,7 +1133,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 598 mul, 448 add, 5 div, 18 calls
+// Operations: 528 mul, 390 add, 5 div, 18 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling

@@ -202,6 +202,8 @@ class Builder {
 
   std::vector<ex> generic_bias() const;
   void build_generic_dynamics();
+  void build_drive_inverse_dynamics(const std::vector<ex>& base_acceleration,
+                                    const std::vector<ProgramInput>& accelerations, const std::vector<ex>& qdd);
   void build_free_floating_dynamics();
   void build_common();
   void build_failure_recovery();
@@ -352,6 +354,7 @@ void Builder::build_generic_dynamics() {
     SpatialRecursions energy(d_.kinematics);
     ex T = d_.kinetic_energy;
     if (fast_) {
+      energy.use_spatial_form();
       energy.newton_euler(rate_symbols(), zeros());
       T = energy.kinetic_energy();
     }
@@ -785,6 +788,51 @@ void Builder::build_failure_recovery() {
   }
 }
 
+// Khalil's inverse dynamics with the drive and load data of the description (SYMORO's parameter
+// set): tau_j = RNEA_j (gravity included, the environment's wrench on each loaded link
+// subtracted from that link's force balance) + IA_j qdd_j + FV_j qd_j + FS_j sign(qd_j).
+// Emitted only for descriptions that carry such data; the rigid-body kernels (and so the
+// KernelTable) keep tau = H qdd + C qd + g, the model of the exact analysis.
+void Builder::build_drive_inverse_dynamics(const std::vector<ex>& base_acceleration,
+                                           const std::vector<ProgramInput>& accelerations, const std::vector<ex>& qdd) {
+  const auto& links = d_.robot->links;
+  bool drives = false;
+  for (const auto& link : links)
+    drives = drives || link.rotor_inertia || link.viscous_friction || link.coulomb_friction || link.external_wrench;
+  if (!drives) return;
+  std::vector<std::vector<ex>> wrenches(links.size());
+  for (std::size_t k = 0; k < links.size(); ++k)
+    if (links[k].external_wrench)
+      for (const Parameter& w : *links[k].external_wrench) wrenches[k].push_back(w.expr);
+  SpatialRecursions rnea(d_.kinematics);
+  std::vector<ex> tau = rnea.newton_euler(rate_symbols(), qdd, base_acceleration, wrenches);
+  std::vector<ProgramInput> inputs_extra = accelerations;
+  for (int i = 0; i < n_ && i < static_cast<int>(links.size()); ++i) {
+    const auto& link = links[static_cast<std::size_t>(i)];
+    if (link.rotor_inertia) tau[i] += link.rotor_inertia->expr * qdd[i];
+    if (link.viscous_friction) tau[i] += link.viscous_friction->expr * d_.coordinates[i].qd;
+    if (link.coulomb_friction) {
+      // FS_j sign(qd_j) is an input of the straight-line program, selected (not multiplied) by the
+      // kernel: FS_j, -FS_j or 0.
+      const Parameter& fs = *link.coulomb_friction;
+      const std::string value = fs.symbol ? "p." + identifier(*fs.symbol) : fmt::format("{:.17g}", ex_to<numeric>(fs.value.evalf()).to_double());
+      symbol coulomb(fmt::format("coulomb{}", i));
+      inputs_extra.push_back({coulomb, fmt::format("(qd[{0}] > 0.0 ? {1} : (qd[{0}] < 0.0 ? -{1} : 0.0))", i, value), false});
+      tau[i] += coulomb;
+    }
+  }
+  std::vector<ProgramOutput> outs;
+  vector_outputs(outs, tau, "tau");
+  result_.kernels.push_back(tape_kernel(
+      "inverse_dynamics_with_drives",
+      "Joint torques with the drive and load data (Khalil's customized Newton-Euler in link frames): "
+      "tau = H qdd + C qd + g - J^T w_ext + IA qdd + FV qd + FS sign(qd), w_ext the environment's wrench on a "
+      "link (link frame, force then moment).",
+      {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), in("qdd", n_, 1, "accelerations"),
+       out("tau", n_, 1, "joint torques"), parameters()},
+      true, outs, "void", "", rnea.bindings(), inputs_extra));
+}
+
 RobotKernels Builder::build() {
   result_.free_floating = d_.free_floating.has_value();
   result_.flexible = d_.spring_force.has_value();
@@ -818,16 +866,22 @@ RobotKernels Builder::build() {
       accelerations.push_back({a, fmt::format("qdd[{}]", i), false});
       qdd.push_back(a);
     }
-    std::vector<ex> tau = rnea.newton_euler(rate_symbols(), qdd);
-    std::vector<ex> forces = extra_forces();
-    for (int i = 0; i < n_; ++i) tau[i] += forces[i];
+    // Gravity enters the recursion as the base acceleration -g (fixed base: base frame = world).
+    std::vector<ex> base_acceleration;
+    if (has_gravity_)
+      for (int r = 0; r < 3; ++r) base_acceleration.push_back(-(*d_.robot->gravity)[r].expr);
+    std::vector<ex> tau = rnea.newton_euler(rate_symbols(), qdd, base_acceleration);
+    if (d_.spring_force)
+      for (int i = 0; i < n_; ++i) tau[i] += (*d_.spring_force)(i, 0) + (*d_.damping_force)(i, 0);
     std::vector<ProgramOutput> outs;
     vector_outputs(outs, tau, "tau");
     result_.kernels.push_back(tape_kernel(
-        "inverse_dynamics", "Generalized forces tau = H(q) qdd + C(q, qd) qd" + force_doc + ", recursive Newton-Euler.",
+        "inverse_dynamics", "Generalized forces tau = H(q) qdd + C(q, qd) qd" + force_doc + ", recursive Newton-Euler" +
+                                (has_gravity_ ? " (gravity as the base acceleration -g)." : "."),
         {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), in("qdd", n_, 1, "accelerations"),
          out("tau", n_, 1, "generalized forces"), parameters()},
         true, outs, "void", "", rnea.bindings(), accelerations));
+    build_drive_inverse_dynamics(base_acceleration, accelerations, qdd);
   } else {
     KernelSpec k;
     k.name = "inverse_dynamics";

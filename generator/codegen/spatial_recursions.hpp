@@ -47,9 +47,21 @@ class SpatialRecursions {
   GiNaC::matrix inertia();
   // RNEA generalized forces (base rows first for a floating base) for joint rates `qd` and
   // accelerations `qdd` (zeros: the bias C qd); the base acceleration is zero.
-  std::vector<GiNaC::ex> newton_euler(const std::vector<GiNaC::ex>& qd, const std::vector<GiNaC::ex>& qdd);
-  // Kinetic energy 1/2 sum_k v_k . I_k v_k for the same rates (call after newton_euler).
+  // base_acceleration: linear acceleration of the base-frame origin (base coordinates); -g gives
+  // the gravity forces with the accelerations (Featherstone's trick: a fictitious upward
+  // acceleration of the base instead of a force on every body). external_wrenches: per link,
+  // the wrench the environment exerts on it (link frame: fx, fy, fz, mx, my, mz), or empty.
+  std::vector<GiNaC::ex> newton_euler(const std::vector<GiNaC::ex>& qd, const std::vector<GiNaC::ex>& qdd,
+                                      const std::vector<GiNaC::ex>& base_acceleration = {},
+                                      const std::vector<std::vector<GiNaC::ex>>& external_wrenches = {});
+  // Kinetic energy 1/2 sum_k v_k . I_k v_k for the same rates (call after newton_euler, with the
+  // spatial form).
   GiNaC::ex kinetic_energy() const { return kinetic_energy_; }
+  // newton_euler uses Khalil's customized form (classical accelerations; angular velocity,
+  // angular and linear acceleration propagated, no linear velocity) where it applies: fixed base,
+  // revolute joints whose axes pass through their link-frame origins. This forces the spatial
+  // form (which also yields the kinetic energy).
+  void use_spatial_form() { spatial_only_ = true; }
 
   const Bindings& bindings() const { return bindings_; }
 
@@ -86,6 +98,11 @@ class SpatialRecursions {
   std::vector<BodyInertia> bodies_;   // [0] base (base-frame coordinates), [k] link k (its own frame)
   std::vector<LocalTransform> placements_;  // [k]: link k+1 in its parent's frame
   GiNaC::ex kinetic_energy_ = 0;
+  bool spatial_only_ = false;
+  bool classical_applies() const;
+  std::vector<GiNaC::ex> newton_euler_classical(const std::vector<GiNaC::ex>& qd, const std::vector<GiNaC::ex>& qdd,
+                                                const std::vector<GiNaC::ex>& base_acceleration,
+                                                const std::vector<std::vector<GiNaC::ex>>& external_wrenches);
 };
 
 }  // namespace recoverdyn::codegen
