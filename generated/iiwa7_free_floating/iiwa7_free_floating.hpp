@@ -43,14 +43,14 @@ void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Paramet
 // paper 1 eqs. A2-A4), by the Schur complement of the emitted full inertia.
 //   q [7]: coordinates
 //   H [7 x 7]: joint-space inertia H(q), symmetric
-// Operations: 768 mul, 702 add, 48 div, 14 calls
+// Operations: 700 mul, 644 add, 2 div, 14 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   b [7]: C*(q, qd) qd
-// Operations: 1557 mul, 1311 add, 48 div, 14 calls
+// Operations: 1489 mul, 1253 add, 2 div, 14 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix of the free-floating system, C*_ij = sum_k c*_ijk qd_k with the Christoffel
@@ -58,20 +58,20 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [7]: coordinates
 //   qd [7]: rates
 //   C [7 x 7]: C*(q, qd)
-// Operations: 6477 mul, 6636 add, 48 div, 14 calls
+// Operations: 6409 mul, 6578 add, 2 div, 14 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [7]: coordinates
 //   qd [7]: rates
-// Operations: 866 mul, 800 add, 48 div, 14 calls
+// Operations: 798 mul, 742 add, 2 div, 14 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [7]: coordinates
 //   qd [7]: rates
 //   momentum_vector [7]: H* qd
-// Operations: 817 mul, 751 add, 48 div, 14 calls
+// Operations: 749 mul, 693 add, 2 div, 14 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -80,14 +80,14 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [7]: rates
 //   omega0 [3]: base angular velocity
 //   v0 [3]: base CM velocity
-// Operations: 810 mul, 744 add, 48 div, 14 calls
+// Operations: 742 mul, 686 add, 2 div, 14 calls
 void base_velocity(const double* q, const double* qd, double* omega0, double* v0, const Parameters& p = Parameters{});
 
 // Generalized Jacobian of the free-floating system: end-effector velocity (base-frame components,
 // inertial) per joint rate at zero momentum, J* = J + [1, -[r_ee]x] (-H_bb^-1 H_bq).
 //   q [7]: coordinates
 //   J [3 x 7]: J*
-// Operations: 1117 mul, 923 add, 48 div, 26 calls
+// Operations: 1049 mul, 865 add, 2 div, 26 calls
 void generalized_jacobian(const double* q, double* J, const Parameters& p = Parameters{});
 
 // Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the
@@ -102,7 +102,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [7]: rates
 //   qdd [7]: accelerations
 //   tau [7]: generalized forces
-// Operations: 1606 mul, 1360 add, 48 div, 14 calls
+// Operations: 1538 mul, 1302 add, 2 div, 14 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd
@@ -111,7 +111,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [7]: rates
 //   tau [7]: generalized forces
 //   qdd [7]: accelerations
-// Operations: 1697 mul, 1416 add, 62 div, 14 calls
+// Operations: 1629 mul, 1358 add, 16 div, 14 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).
@@ -141,7 +141,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -155,7 +155,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -178,7 +178,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -192,7 +192,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -215,7 +215,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -229,7 +229,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -252,7 +252,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -266,7 +266,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -289,7 +289,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -303,7 +303,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -326,7 +326,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q7 sacrificed: tau~ =
@@ -340,7 +340,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q1 through the coupling
@@ -363,7 +363,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -377,7 +377,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -400,7 +400,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -414,7 +414,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -437,7 +437,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -451,7 +451,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -474,7 +474,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -488,7 +488,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -511,7 +511,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -525,7 +525,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -548,7 +548,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q7 sacrificed: tau~ =
@@ -562,7 +562,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q2 through the coupling
@@ -585,7 +585,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -599,7 +599,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -622,7 +622,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -636,7 +636,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -659,7 +659,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -673,7 +673,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -696,7 +696,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -710,7 +710,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -733,7 +733,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -747,7 +747,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -770,7 +770,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q7 sacrificed: tau~ =
@@ -784,7 +784,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q3 through the coupling
@@ -807,7 +807,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -821,7 +821,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -844,7 +844,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -858,7 +858,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -881,7 +881,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -895,7 +895,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -918,7 +918,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -932,7 +932,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -955,7 +955,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -969,7 +969,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -992,7 +992,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q7 sacrificed: tau~ =
@@ -1006,7 +1006,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q4 through the coupling
@@ -1029,7 +1029,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -1043,7 +1043,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -1066,7 +1066,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -1080,7 +1080,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1103,7 +1103,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -1117,7 +1117,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1140,7 +1140,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -1154,7 +1154,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1177,7 +1177,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
@@ -1191,7 +1191,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1214,7 +1214,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q7 sacrificed: tau~ =
@@ -1228,7 +1228,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q5 through the coupling
@@ -1251,7 +1251,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1265,7 +1265,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1288,7 +1288,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1302,7 +1302,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1325,7 +1325,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1339,7 +1339,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1362,7 +1362,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1376,7 +1376,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1399,7 +1399,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
@@ -1413,7 +1413,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling
@@ -1436,7 +1436,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q7 sacrificed: tau~ =
@@ -1450,7 +1450,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q6 through the coupling
@@ -1473,7 +1473,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q1 sacrificed: tau~ =
@@ -1487,7 +1487,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q7 through the coupling
@@ -1510,7 +1510,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q2 sacrificed: tau~ =
@@ -1524,7 +1524,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q7 through the coupling
@@ -1547,7 +1547,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q3 sacrificed: tau~ =
@@ -1561,7 +1561,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q7 through the coupling
@@ -1584,7 +1584,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q4 sacrificed: tau~ =
@@ -1598,7 +1598,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q7 through the coupling
@@ -1621,7 +1621,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q5 sacrificed: tau~ =
@@ -1635,7 +1635,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q7 through the coupling
@@ -1658,7 +1658,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1599 mul, 1353 add, 54 div, 14 calls
+// Operations: 1531 mul, 1295 add, 8 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q6 sacrificed: tau~ =
@@ -1672,7 +1672,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1647 mul, 1401 add, 54 div, 14 calls
+// Operations: 1579 mul, 1343 add, 8 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q7 through the coupling

@@ -89,14 +89,14 @@ void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Paramet
 // paper 1 eqs. A2-A4), by the Schur complement of the emitted full inertia.
 //   q [4]: coordinates
 //   H [4 x 4]: joint-space inertia H(q), symmetric
-// Operations: 140 mul, 111 add, 15 div, 4 calls
+// Operations: 139 mul, 101 add, 2 div, 4 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [4]: coordinates
 //   qd [4]: rates
 //   b [4]: C*(q, qd) qd
-// Operations: 454 mul, 288 add, 15 div, 4 calls
+// Operations: 453 mul, 278 add, 2 div, 4 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix of the free-floating system, C*_ij = sum_k c*_ijk qd_k with the Christoffel
@@ -104,27 +104,27 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [4]: coordinates
 //   qd [4]: rates
 //   C [4 x 4]: C*(q, qd)
-// Operations: 812 mul, 765 add, 15 div, 4 calls
+// Operations: 811 mul, 755 add, 2 div, 4 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Christoffel symbols of H*: c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i) (paper 1 eq. 8), at
 // gamma[(i * dof + j) * dof + k].
 //   q [4]: coordinates
 //   gamma [16 x 4]: c_ijk
-// Operations: 748 mul, 701 add, 15 div, 4 calls
+// Operations: 747 mul, 691 add, 2 div, 4 calls
 void christoffel(const double* q, double* gamma, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [4]: coordinates
 //   qd [4]: rates
-// Operations: 172 mul, 143 add, 15 div, 4 calls
+// Operations: 171 mul, 133 add, 2 div, 4 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [4]: coordinates
 //   qd [4]: rates
 //   momentum_vector [4]: H* qd
-// Operations: 156 mul, 127 add, 15 div, 4 calls
+// Operations: 155 mul, 117 add, 2 div, 4 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -133,14 +133,14 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [4]: rates
 //   omega0 [1]: base angular velocity
 //   v0 [2]: base CM velocity
-// Operations: 152 mul, 123 add, 15 div, 4 calls
+// Operations: 151 mul, 113 add, 2 div, 4 calls
 void base_velocity(const double* q, const double* qd, double* omega0, double* v0, const Parameters& p = Parameters{});
 
 // Generalized Jacobian of the free-floating system: end-effector velocity (base-frame components,
 // inertial) per joint rate at zero momentum, J* = J + [1, -[r_ee]x] (-H_bb^-1 H_bq).
 //   q [4]: coordinates
 //   J [3 x 4]: J*
-// Operations: 184 mul, 155 add, 15 div, 8 calls
+// Operations: 183 mul, 145 add, 2 div, 8 calls
 void generalized_jacobian(const double* q, double* J, const Parameters& p = Parameters{});
 
 // Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the
@@ -155,7 +155,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [4]: rates
 //   qdd [4]: accelerations
 //   tau [4]: generalized forces
-// Operations: 474 mul, 316 add, 15 div, 4 calls
+// Operations: 473 mul, 306 add, 2 div, 4 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd - forces) by an emitted L D L^T of H (no heap).
@@ -164,7 +164,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [4]: rates
 //   tau [4]: generalized forces
 //   qdd [4]: accelerations
-// Operations: 492 mul, 326 add, 23 div, 4 calls
+// Operations: 491 mul, 316 add, 10 div, 4 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).

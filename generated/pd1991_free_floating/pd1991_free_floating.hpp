@@ -54,14 +54,14 @@ void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Paramet
 // paper 1 eqs. A2-A4), by the Schur complement of the emitted full inertia.
 //   q [2]: coordinates
 //   H [2 x 2]: joint-space inertia H(q), symmetric
-// Operations: 56 mul, 47 add, 9 div, 4 calls
+// Operations: 53 mul, 41 add, 2 div, 4 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [2]: coordinates
 //   qd [2]: rates
 //   b [2]: C*(q, qd) qd
-// Operations: 122 mul, 94 add, 9 div, 4 calls
+// Operations: 119 mul, 88 add, 2 div, 4 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix of the free-floating system, C*_ij = sum_k c*_ijk qd_k with the Christoffel
@@ -69,27 +69,27 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [2]: coordinates
 //   qd [2]: rates
 //   C [2 x 2]: C*(q, qd)
-// Operations: 150 mul, 148 add, 9 div, 4 calls
+// Operations: 147 mul, 142 add, 2 div, 4 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Christoffel symbols of H*: c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i) (paper 1 eq. 8), at
 // gamma[(i * dof + j) * dof + k].
 //   q [2]: coordinates
 //   gamma [4 x 2]: c_ijk
-// Operations: 142 mul, 140 add, 9 div, 4 calls
+// Operations: 139 mul, 134 add, 2 div, 4 calls
 void christoffel(const double* q, double* gamma, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [2]: coordinates
 //   qd [2]: rates
-// Operations: 64 mul, 55 add, 9 div, 4 calls
+// Operations: 61 mul, 49 add, 2 div, 4 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [2]: coordinates
 //   qd [2]: rates
 //   momentum_vector [2]: H* qd
-// Operations: 60 mul, 51 add, 9 div, 4 calls
+// Operations: 57 mul, 45 add, 2 div, 4 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -98,14 +98,14 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [2]: rates
 //   omega0 [1]: base angular velocity
 //   v0 [2]: base CM velocity
-// Operations: 62 mul, 53 add, 9 div, 4 calls
+// Operations: 59 mul, 47 add, 2 div, 4 calls
 void base_velocity(const double* q, const double* qd, double* omega0, double* v0, const Parameters& p = Parameters{});
 
 // Generalized Jacobian of the free-floating system: end-effector velocity (base-frame components,
 // inertial) per joint rate at zero momentum, J* = J + [1, -[r_ee]x] (-H_bb^-1 H_bq).
 //   q [2]: coordinates
 //   J [3 x 2]: J*
-// Operations: 82 mul, 73 add, 9 div, 8 calls
+// Operations: 79 mul, 67 add, 2 div, 8 calls
 void generalized_jacobian(const double* q, double* J, const Parameters& p = Parameters{});
 
 // Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the
@@ -120,7 +120,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [2]: rates
 //   qdd [2]: accelerations
 //   tau [2]: generalized forces
-// Operations: 126 mul, 98 add, 9 div, 4 calls
+// Operations: 123 mul, 92 add, 2 div, 4 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd
@@ -129,7 +129,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [2]: rates
 //   tau [2]: generalized forces
 //   qdd [2]: accelerations
-// Operations: 127 mul, 99 add, 13 div, 4 calls
+// Operations: 124 mul, 93 add, 6 div, 4 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).
@@ -159,7 +159,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 124 mul, 96 add, 10 div, 4 calls
+// Operations: 121 mul, 90 add, 3 div, 4 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -173,7 +173,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 127 mul, 99 add, 10 div, 4 calls
+// Operations: 124 mul, 93 add, 3 div, 4 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -196,7 +196,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 124 mul, 96 add, 10 div, 4 calls
+// Operations: 121 mul, 90 add, 3 div, 4 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -210,7 +210,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 127 mul, 99 add, 10 div, 4 calls
+// Operations: 124 mul, 93 add, 3 div, 4 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling

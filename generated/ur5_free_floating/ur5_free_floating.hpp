@@ -47,14 +47,14 @@ void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Paramet
 // paper 1 eqs. A2-A4), by the Schur complement of the emitted full inertia.
 //   q [6]: coordinates
 //   H [6 x 6]: joint-space inertia H(q), symmetric
-// Operations: 603 mul, 541 add, 42 div, 12 calls
+// Operations: 541 mul, 489 add, 2 div, 12 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   b [6]: C*(q, qd) qd
-// Operations: 1222 mul, 1012 add, 42 div, 12 calls
+// Operations: 1160 mul, 960 add, 2 div, 12 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix of the free-floating system, C*_ij = sum_k c*_ijk qd_k with the Christoffel
@@ -62,20 +62,20 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [6]: coordinates
 //   qd [6]: rates
 //   C [6 x 6]: C*(q, qd)
-// Operations: 4321 mul, 4458 add, 42 div, 12 calls
+// Operations: 4259 mul, 4406 add, 2 div, 12 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [6]: coordinates
 //   qd [6]: rates
-// Operations: 675 mul, 613 add, 42 div, 12 calls
+// Operations: 613 mul, 561 add, 2 div, 12 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [6]: coordinates
 //   qd [6]: rates
 //   momentum_vector [6]: H* qd
-// Operations: 639 mul, 577 add, 42 div, 12 calls
+// Operations: 577 mul, 525 add, 2 div, 12 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -84,14 +84,14 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [6]: rates
 //   omega0 [3]: base angular velocity
 //   v0 [3]: base CM velocity
-// Operations: 639 mul, 577 add, 42 div, 12 calls
+// Operations: 577 mul, 525 add, 2 div, 12 calls
 void base_velocity(const double* q, const double* qd, double* omega0, double* v0, const Parameters& p = Parameters{});
 
 // Generalized Jacobian of the free-floating system: end-effector velocity (base-frame components,
 // inertial) per joint rate at zero momentum, J* = J + [1, -[r_ee]x] (-H_bb^-1 H_bq).
 //   q [6]: coordinates
 //   J [3 x 6]: J*
-// Operations: 869 mul, 752 add, 42 div, 22 calls
+// Operations: 807 mul, 700 add, 2 div, 22 calls
 void generalized_jacobian(const double* q, double* J, const Parameters& p = Parameters{});
 
 // Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the
@@ -106,7 +106,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [6]: rates
 //   qdd [6]: accelerations
 //   tau [6]: generalized forces
-// Operations: 1258 mul, 1048 add, 42 div, 12 calls
+// Operations: 1196 mul, 996 add, 2 div, 12 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd
@@ -115,7 +115,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [6]: rates
 //   tau [6]: generalized forces
 //   qdd [6]: accelerations
-// Operations: 1317 mul, 1083 add, 54 div, 12 calls
+// Operations: 1255 mul, 1031 add, 14 div, 12 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).
