@@ -97,12 +97,12 @@ void generalized_jacobian(const double* q, double* J, const Parameters& p = Para
 // Operations: 114 mul, 48 add, 0 div, 12 calls
 void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Parameters{});
 
-// Generalized forces tau = H(q) qdd + C(q, qd) qd.
+// Generalized forces tau = H*(q) qdd + C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   qdd [7]: accelerations
 //   tau [7]: generalized forces
-// Operations: 1538 mul, 1302 add, 2 div, 14 calls
+// Operations: 1292 mul, 1054 add, 2 div, 14 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd

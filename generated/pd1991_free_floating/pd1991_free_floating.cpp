@@ -128,6 +128,73 @@ bool eliminate_base(const double* Hf, double* X, double* H_reduced) {
   return true;
 }
 
+// The same closed-form inverse of H_bb for repeated solves H_bb x = (f, n).
+struct BaseInverse {
+  double inverse_mass = 0.0;
+  double c[3] = {0.0, 0.0, 0.0};                   // system CM, base frame
+  double J[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // I_cm^-1: xx, yy, zz, xy, xz, yz (planar: J[2])
+};
+[[maybe_unused]] bool base_inverse(const double* Hf, BaseInverse& inverse) {
+  double scale = 0.0;
+  for (int r = 0; r < base_dim; ++r) scale = Hf[r * full_dim + r] > scale ? Hf[r * full_dim + r] : scale;
+  const double M = Hf[0];
+  if (!(M > 1e-14 * scale)) return false;
+  inverse.inverse_mass = 1.0 / M;
+  if constexpr (base_dim == 6) {
+    double* c = inverse.c;
+    c[0] = Hf[5 * full_dim + 1] * inverse.inverse_mass;
+    c[1] = -Hf[5 * full_dim + 0] * inverse.inverse_mass;
+    c[2] = Hf[4 * full_dim + 0] * inverse.inverse_mass;
+    const double mx = M * c[0], my = M * c[1], mz = M * c[2];
+    const double Ixx = Hf[3 * full_dim + 3] - my * c[1] - mz * c[2];
+    const double Iyy = Hf[4 * full_dim + 4] - mx * c[0] - mz * c[2];
+    const double Izz = Hf[5 * full_dim + 5] - mx * c[0] - my * c[1];
+    const double Ixy = Hf[3 * full_dim + 4] + mx * c[1];
+    const double Ixz = Hf[3 * full_dim + 5] + mx * c[2];
+    const double Iyz = Hf[4 * full_dim + 5] + my * c[2];
+    const double k00 = Iyy * Izz - Iyz * Iyz, k01 = Ixz * Iyz - Ixy * Izz, k02 = Ixy * Iyz - Ixz * Iyy;
+    const double k11 = Ixx * Izz - Ixz * Ixz, k12 = Ixy * Ixz - Ixx * Iyz, k22 = Ixx * Iyy - Ixy * Ixy;
+    const double det = Ixx * k00 + Ixy * k01 + Ixz * k02;
+    if (!(Ixx > 1e-14 * scale) || !(k22 > 1e-28 * scale * scale) || !(det > 1e-42 * scale * scale * scale)) return false;
+    const double inverse_det = 1.0 / det;
+    const double J[6] = {k00 * inverse_det, k11 * inverse_det, k22 * inverse_det,
+                         k01 * inverse_det, k02 * inverse_det, k12 * inverse_det};
+    for (int i = 0; i < 6; ++i) inverse.J[i] = J[i];
+  } else {
+    inverse.c[0] = Hf[2 * full_dim + 1] * inverse.inverse_mass;
+    inverse.c[1] = -Hf[2 * full_dim + 0] * inverse.inverse_mass;
+    const double Izz = Hf[2 * full_dim + 2] - M * (inverse.c[0] * inverse.c[0] + inverse.c[1] * inverse.c[1]);
+    if (!(Izz > 1e-14 * scale)) return false;
+    inverse.J[2] = 1.0 / Izz;
+  }
+  return true;
+}
+// x = H_bb^-1 rhs, rhs = (f, n) in the base twist's order.
+[[maybe_unused]] void base_solve(const BaseInverse& inverse, const double* rhs, double* x) {
+  const double* c = inverse.c;
+  const double* J = inverse.J;
+  if constexpr (base_dim == 6) {
+    const double f0 = rhs[0], f1 = rhs[1], f2 = rhs[2];
+    const double n0 = rhs[3] - (c[1] * f2 - c[2] * f1);
+    const double n1 = rhs[4] - (c[2] * f0 - c[0] * f2);
+    const double n2 = rhs[5] - (c[0] * f1 - c[1] * f0);
+    const double w0 = J[0] * n0 + J[3] * n1 + J[4] * n2;
+    const double w1 = J[3] * n0 + J[1] * n1 + J[5] * n2;
+    const double w2 = J[4] * n0 + J[5] * n1 + J[2] * n2;
+    x[0] = f0 * inverse.inverse_mass + (c[1] * w2 - c[2] * w1);
+    x[1] = f1 * inverse.inverse_mass + (c[2] * w0 - c[0] * w2);
+    x[2] = f2 * inverse.inverse_mass + (c[0] * w1 - c[1] * w0);
+    x[3] = w0;
+    x[4] = w1;
+    x[5] = w2;
+  } else {
+    const double w = (rhs[2] - (c[0] * rhs[1] - c[1] * rhs[0])) * J[2];
+    x[0] = rhs[0] * inverse.inverse_mass + c[1] * w;
+    x[1] = rhs[1] * inverse.inverse_mass - c[0] * w;
+    x[2] = w;
+  }
+}
+
 // dH*/dq_k from dHf = dHf/dq_k: differentiating the Schur complement with
 // d(H_bb^-1) = -H_bb^-1 dH_bb H_bb^-1 gives
 //   dH* = dH_qq - dH_bq^T X - X^T dH_bq + X^T dH_bb X = dH_qq - dH_bq^T X + X^T W,
@@ -401,6 +468,204 @@ void inertia_and_bias(const double* q, const double* qd, double* H, double* b, c
     double t = c[base_dim + j];
     for (int r = 0; r < base_dim; ++r) t -= X[r * dof + j] * c[r];
     b[j] = t;
+  }
+}
+
+// tau = H* qdd + b* through the full equations (two base solves, no Schur complement).
+// Operations: 116 mul, 89 add, 2 div, 4 calls
+void free_floating_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p) {
+  double Hf[full_dim * full_dim];
+  double nu[base_dim];
+  double c[full_dim];
+  const double c_q1 = std::cos(q[0]);
+  const double s_q1 = std::sin(q[0]);
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double t0 = p.m1 + p.m2;
+  const double t1 = t0 + p.m0;
+  const double t2 = p.m2 * p.l2;
+  const double t3 = s_q2 * t2;
+  const double t4 = c_q1 * t3;
+  const double t5 = c_q2 * t2;
+  const double t6 = p.l1 + p.r1;
+  const double t7 = p.m2 * t6;
+  const double t8 = t5 + t7;
+  const double t9 = p.m1 * p.l1;
+  const double t10 = t8 + t9;
+  const double t11 = t10 * s_q1;
+  const double t12 = t4 + t11;
+  const double t13 = t4 + t11;
+  const double t14 = t5 * s_q1;
+  const double t15 = t4 + t14;
+  const double t16 = s_q1 * t3;
+  const double t17 = t10 * c_q1;
+  const double t18 = t16 - t17;
+  const double t19 = t0 * p.r0;
+  const double t20 = t18 - t19;
+  const double t21 = c_q1 * t5;
+  const double t22 = t16 - t21;
+  const double t23 = p.r0 * p.r0;
+  const double t24 = t0 * t23;
+  const double t25 = p.l1 * p.l1;
+  const double t26 = p.m1 * t25;
+  const double t27 = p.I1 + t26;
+  const double t28 = t6 * t6;
+  const double t29 = p.m2 * t28;
+  const double t30 = p.l2 * p.l2;
+  const double t31 = p.m2 * t30;
+  const double t32 = p.I2 + t31;
+  const double t33 = t6 * t5;
+  const double t34 = 2.0 * t33;
+  const double t35 = t29 + t32 + t34;
+  const double t36 = t27 + t35;
+  const double t37 = t18 * p.r0;
+  const double t38 = 2.0 * t37;
+  const double t39 = t24 + t36 - t38;
+  const double t40 = t39 + p.I0;
+  const double t41 = t37 - t36;
+  const double t42 = p.r0 * t22;
+  const double t43 = t33 + t32;
+  const double t44 = t42 - t43;
+  Hf[0] = t1;
+  Hf[1] = 0.0;
+  Hf[5] = 0.0;
+  Hf[2] = -t12;
+  Hf[10] = -t12;
+  Hf[3] = -t13;
+  Hf[15] = -t13;
+  Hf[4] = -t15;
+  Hf[20] = -t15;
+  Hf[6] = t1;
+  Hf[7] = -t20;
+  Hf[11] = -t20;
+  Hf[8] = -t18;
+  Hf[16] = -t18;
+  Hf[9] = -t22;
+  Hf[21] = -t22;
+  Hf[12] = t40;
+  Hf[13] = -t41;
+  Hf[17] = -t41;
+  Hf[14] = -t44;
+  Hf[22] = -t44;
+  Hf[18] = t36;
+  Hf[19] = t43;
+  Hf[23] = t43;
+  Hf[24] = t32;
+  BaseInverse inverse;
+  if (!base_inverse(Hf, inverse)) {
+    for (int i = 0; i < dof; ++i) tau[i] = 0.0;
+    return;
+  }
+  double r[base_dim];
+  for (int b = 0; b < base_dim; ++b) {
+    double v = 0.0;
+    for (int j = 0; j < dof; ++j) v -= Hf[b * full_dim + base_dim + j] * qd[j];
+    r[b] = v;
+  }
+  base_solve(inverse, r, nu);
+  const double t45 = p.r0 * nu[2];
+  const double t46 = nu[1] + t45;
+  const double t47 = s_q1 * t46;
+  const double t48 = c_q1 * nu[0];
+  const double t49 = t47 + t48;
+  const double t50 = qd[0] * t49;
+  const double t51 = p.m1 * t50;
+  const double t52 = qd[0] + nu[2];
+  const double t53 = p.m1 * t49;
+  const double t54 = t52 * t53;
+  const double t55 = t51 - t54;
+  const double t56 = c_q2 * t49;
+  const double t57 = t52 * t6;
+  const double t58 = c_q1 * t46;
+  const double t59 = s_q1 * nu[0];
+  const double t60 = t58 - t59;
+  const double t61 = t57 + t60;
+  const double t62 = s_q2 * t61;
+  const double t63 = t56 + t62;
+  const double t64 = qd[1] * t63;
+  const double t65 = c_q2 * t50;
+  const double t66 = qd[0] * t60;
+  const double t67 = s_q2 * t66;
+  const double t68 = t65 + t67;
+  const double t69 = t64 + t68;
+  const double t70 = p.m2 * t69;
+  const double t71 = qd[1] + t52;
+  const double t72 = t63 * p.m2;
+  const double t73 = t71 * t72;
+  const double t74 = t70 - t73;
+  const double t75 = t74 * c_q2;
+  const double t76 = c_q2 * t61;
+  const double t77 = s_q2 * t49;
+  const double t78 = t76 - t77;
+  const double t79 = qd[1] * t78;
+  const double t80 = c_q2 * t66;
+  const double t81 = s_q2 * t50;
+  const double t82 = t80 - t81;
+  const double t83 = t79 + t82;
+  const double t84 = t83 * p.m2;
+  const double t85 = t71 * t2;
+  const double t86 = p.m2 * t78;
+  const double t87 = t85 + t86;
+  const double t88 = t87 * t71;
+  const double t89 = t84 - t88;
+  const double t90 = s_q2 * t89;
+  const double t91 = t75 - t90;
+  const double t92 = t55 + t91;
+  const double t93 = s_q1 * t92;
+  const double t94 = p.m1 * t66;
+  const double t95 = p.m1 * t60;
+  const double t96 = t52 * t9;
+  const double t97 = t95 + t96;
+  const double t98 = t52 * t97;
+  const double t99 = t94 - t98;
+  const double t100 = t74 * s_q2;
+  const double t101 = t89 * c_q2;
+  const double t102 = t100 + t101;
+  const double t103 = t99 + t102;
+  const double t104 = t103 * c_q1;
+  const double t105 = t93 + t104;
+  const double t106 = nu[1] * p.m0;
+  const double t107 = t106 * nu[2];
+  const double t108 = t105 - t107;
+  const double t109 = p.m0 * nu[0];
+  const double t110 = nu[2] * t109;
+  const double t111 = t103 * s_q1;
+  const double t112 = c_q1 * t92;
+  const double t113 = t111 - t112;
+  const double t114 = t110 + t113;
+  const double t115 = nu[0] * t106;
+  const double t116 = nu[1] * t109;
+  const double t117 = t6 * t91;
+  const double t118 = t2 * t69;
+  const double t119 = t87 * t63;
+  const double t120 = t72 * t78;
+  const double t121 = t118 - t119 + t120;
+  const double t122 = t117 + t121;
+  const double t123 = t9 * t50;
+  const double t124 = t49 * t97;
+  const double t125 = t53 * t60;
+  const double t126 = t123 - t124 + t125;
+  const double t127 = t122 + t126;
+  const double t128 = p.r0 * t113;
+  const double t129 = t127 - t128;
+  const double t130 = t115 - t116 - t129;
+  c[0] = t108;
+  c[1] = t114;
+  c[2] = t130;
+  c[3] = -t127;
+  c[4] = -t121;
+  double a[base_dim];
+  for (int b = 0; b < base_dim; ++b) {
+    double v = c[b];
+    for (int j = 0; j < dof; ++j) v += Hf[b * full_dim + base_dim + j] * qdd[j];
+    r[b] = v;
+  }
+  base_solve(inverse, r, a);
+  for (int i = 0; i < dof; ++i) {
+    double t = c[base_dim + i];
+    for (int j = 0; j < dof; ++j) t += Hf[(base_dim + i) * full_dim + base_dim + j] * qdd[j];
+    for (int b = 0; b < base_dim; ++b) t -= Hf[b * full_dim + base_dim + i] * a[b];
+    tau[i] = t;
   }
 }
 
@@ -789,14 +1054,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p) {
 
 // inverse_dynamics: see the header.
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p) {
-  double H[dof * dof];
-  double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  for (int i = 0; i < dof; ++i) {
-    double t = h[i];
-    for (int j = 0; j < dof; ++j) t += H[i * dof + j] * qdd[j];
-    tau[i] = t;
-  }
+  free_floating_inverse_dynamics(q, qd, qdd, tau, p);
 }
 
 // forward_dynamics: see the header.

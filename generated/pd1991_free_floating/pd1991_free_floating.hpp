@@ -115,12 +115,12 @@ void generalized_jacobian(const double* q, double* J, const Parameters& p = Para
 // Operations: 16 mul, 11 add, 1 div, 4 calls
 void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Parameters{});
 
-// Generalized forces tau = H(q) qdd + C(q, qd) qd.
+// Generalized forces tau = H*(q) qdd + C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [2]: coordinates
 //   qd [2]: rates
 //   qdd [2]: accelerations
 //   tau [2]: generalized forces
-// Operations: 123 mul, 92 add, 2 div, 4 calls
+// Operations: 116 mul, 89 add, 2 div, 4 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd

@@ -101,12 +101,12 @@ void generalized_jacobian(const double* q, double* J, const Parameters& p = Para
 // Operations: 77 mul, 32 add, 0 div, 10 calls
 void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Parameters{});
 
-// Generalized forces tau = H(q) qdd + C(q, qd) qd.
+// Generalized forces tau = H*(q) qdd + C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   qdd [6]: accelerations
 //   tau [6]: generalized forces
-// Operations: 1196 mul, 996 add, 2 div, 12 calls
+// Operations: 1010 mul, 808 add, 2 div, 12 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd

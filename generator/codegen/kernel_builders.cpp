@@ -492,6 +492,50 @@ void Builder::build_free_floating_dynamics() {
              "  }\n";
     k.count += eliminate_base_count(nb, n_) + matrix_vector_count(nb, n_) + matrix_vector_count(n_, nb);
     result_.helpers.push_back(k);
+    if (fast_ && !has_extra_forces()) {
+      // Inverse dynamics without forming H*: the full equations H_bb a_b + H_bq qdd + c_b = 0 (no
+      // force on the base) and tau = H_qb a_b + H_qq qdd + c_q at the zero-momentum base twist
+      // nu_b = -H_bb^-1 H_bq qd give tau = H_qq qdd + c_q - H_bq^T H_bb^-1 (H_bq qdd + c_b), two
+      // closed-form base solves instead of the base_dim x dof elimination and the Schur complement.
+      KernelSpec id;
+      id.name = "free_floating_inverse_dynamics";
+      id.is_public = false;
+      id.doc = "tau = H* qdd + b* through the full equations (two base solves, no Schur complement).";
+      id.args = {in("q", n_, 1, ""), in("qd", n_, 1, ""), in("qdd", n_, 1, ""), out("tau", n_, 1, ""), parameters()};
+      id.count = program.count();
+      std::string id_pre = trig_preamble({&program}, id.count);
+      id.body = "  double Hf[full_dim * full_dim];\n  double nu[base_dim];\n  double c[full_dim];\n" + id_pre +
+                program.emit(0) +
+                "  BaseInverse inverse;\n"
+                "  if (!base_inverse(Hf, inverse)) {\n"
+                "    for (int i = 0; i < dof; ++i) tau[i] = 0.0;\n"
+                "    return;\n"
+                "  }\n"
+                "  double r[base_dim];\n"
+                "  for (int b = 0; b < base_dim; ++b) {\n"
+                "    double v = 0.0;\n"
+                "    for (int j = 0; j < dof; ++j) v -= Hf[b * full_dim + base_dim + j] * qd[j];\n"
+                "    r[b] = v;\n"
+                "  }\n"
+                "  base_solve(inverse, r, nu);\n" +
+                program.emit(1) +
+                "  double a[base_dim];\n"
+                "  for (int b = 0; b < base_dim; ++b) {\n"
+                "    double v = c[b];\n"
+                "    for (int j = 0; j < dof; ++j) v += Hf[b * full_dim + base_dim + j] * qdd[j];\n"
+                "    r[b] = v;\n"
+                "  }\n"
+                "  base_solve(inverse, r, a);\n"
+                "  for (int i = 0; i < dof; ++i) {\n"
+                "    double t = c[base_dim + i];\n"
+                "    for (int j = 0; j < dof; ++j) t += Hf[(base_dim + i) * full_dim + base_dim + j] * qdd[j];\n"
+                "    for (int b = 0; b < base_dim; ++b) t -= Hf[b * full_dim + base_dim + i] * a[b];\n"
+                "    tau[i] = t;\n"
+                "  }\n";
+      id.count += base_inverse_count(nb) + base_solve_count(nb) + base_solve_count(nb) +
+                  matrix_vector_count(nb, n_) + matrix_vector_count(nb, n_) + matrix_vector_count(n_, n_) + matrix_vector_count(n_, nb);
+      result_.helpers.push_back(id);
+    }
   }
   {
     KernelSpec k;
@@ -882,6 +926,15 @@ RobotKernels Builder::build() {
          out("tau", n_, 1, "generalized forces"), parameters()},
         true, outs, "void", "", rnea.bindings(), accelerations));
     build_drive_inverse_dynamics(base_acceleration, accelerations, qdd);
+  } else if (fast_ && result_.free_floating && !has_extra_forces()) {
+    KernelSpec k;
+    k.name = "inverse_dynamics";
+    k.doc = "Generalized forces tau = H*(q) qdd + C*(q, qd) qd of the free-floating system (zero momentum).";
+    k.args = {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), in("qdd", n_, 1, "accelerations"),
+              out("tau", n_, 1, "generalized forces"), parameters()};
+    k.body = "  free_floating_inverse_dynamics(q, qd, qdd, tau, p);\n";
+    k.count = find("free_floating_inverse_dynamics").count;
+    result_.kernels.push_back(k);
   } else {
     KernelSpec k;
     k.name = "inverse_dynamics";

@@ -22,6 +22,8 @@ std::string failure_recovery_source();      // reduce_failed_joint, failure_reco
 OperationCount ldlt_factor_count(int n);
 OperationCount ldlt_solve_count(int n);
 OperationCount eliminate_base_count(int base_dim, int dof);
+OperationCount base_inverse_count(int base_dim);  // BaseInverse of the free-floating source
+OperationCount base_solve_count(int base_dim);
 OperationCount reduced_inertia_derivative_count(int base_dim, int dof);  // one coordinate
 OperationCount christoffel_from_derivatives_count(int dof);
 OperationCount coriolis_from_christoffel_count(int dof);
