@@ -112,10 +112,13 @@ fi
 md ""
 if [ -f "$out/simulations/np2015_ex2_circle.csv" ] &&
    "$bin" plot "$out/simulations/np2015_ex2_circle.csv" -o "$out/figures/np2015_ex2_frames" --figures 24 \
-     >> "$out/simulations/np2015_ex2_circle.log" 2>&1; then
+     --animation 100 --animation-seconds 12 >> "$out/simulations/np2015_ex2_circle.log" 2>&1; then
   md "Example 2 motion (Fig. 16), 24 inertial frames: ![Example 2 frames](figures/np2015_ex2_frames_motion.png)"
   md ""
+  md "Example 2 motion animation (Fig. 16), 100 frames: ![Example 2 animation](figures/np2015_ex2_frames_animation.gif) ([animated SVG](figures/np2015_ex2_frames_animation.svg))"
+  md ""
   html "<p>Example 2 motion (Fig. 16), 24 inertial frames:<br><img src=\"figures/np2015_ex2_frames_motion.svg\" width=\"800\"></p>"
+  html "<p>Example 2 motion animation (Fig. 16), 100 frames:<br><img src=\"figures/np2015_ex2_frames_animation.svg\" width=\"800\"></p>"
 fi
 
 {
