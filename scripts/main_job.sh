@@ -60,6 +60,75 @@ fi
 md ""
 html "</ul>"
 
+# ------------------------------------------------------------------ a real arm (issue 8)
+# The UR5 of robots/ur5.urdf through the whole pipeline: `import` (URDF -> YAML, fixed and with the
+# free-floating overlay), `analyze` of the URDF itself and of the overlay (Markdown + JSON), a
+# check that the imported YAML gives the same report as the URDF, and the failure scenario
+# robots/scenarios/ur5_failure.yaml, which the simulations loop below runs and plots.
+md "## A real arm: the UR5 from its URDF"
+md ""
+html "<h2>A real arm: the UR5 from its URDF</h2><ul>"
+ur5_log="$out/analysis/ur5_pipeline.log"
+: > "$ur5_log"
+# ur5_step LABEL FILE COMMAND...: runs `recoverdyn COMMAND...` (its stdout goes to analysis/FILE
+# unless the command writes FILE itself with -o), logs it, and writes one index line.
+ur5_step() {
+  local label="$1" target="$2"
+  shift 2
+  local started=$SECONDS stdout="$out/analysis/$target"
+  case " $* " in *" -o "*) stdout="$ur5_log" ;; *) : > "$stdout" ;; esac
+  echo "\$ recoverdyn ${*//$repo\//}" >> "$ur5_log"
+  if "$bin" "$@" >> "$stdout" 2>> "$ur5_log" || { [ "$stdout" != "$ur5_log" ] && rm -f "$stdout"; false; }; then
+    md "- $label: [$target](analysis/$target) ($((SECONDS - started)) s)"
+    html "<li>$label: <a href=\"analysis/$target\">$target</a> ($((SECONDS - started)) s)</li>"
+  else
+    md "- $label: **failed**, see [ur5_pipeline.log](analysis/ur5_pipeline.log)"
+    html "<li>$label: <b>failed</b>, see <a href=\"analysis/ur5_pipeline.log\">ur5_pipeline.log</a></li>"
+  fi
+}
+echo "main_job: UR5 pipeline" >&2
+ur5_step "\`import robots/ur5.urdf\` (fixed base)" ur5_imported.yaml \
+  import "$repo/robots/ur5.urdf" -o "$out/analysis/ur5_imported.yaml"
+ur5_step "\`import robots/ur5.urdf --overlay robots/ur5_free_floating.yaml\` (free-floating spacecraft, elbow failed)" \
+  ur5_free_floating_imported.yaml \
+  import "$repo/robots/ur5.urdf" --overlay "$repo/robots/ur5_free_floating.yaml" -o "$out/analysis/ur5_free_floating_imported.yaml"
+ur5_step "\`analyze robots/ur5.urdf --markdown\`" ur5_urdf.md analyze "$repo/robots/ur5.urdf" --markdown
+ur5_step "\`analyze robots/ur5.urdf --json\`" ur5_urdf.json analyze "$repo/robots/ur5.urdf" --json
+ur5_step "\`analyze robots/ur5_free_floating.yaml --markdown\` (URDF + overlay)" ur5_free_floating.md \
+  analyze "$repo/robots/ur5_free_floating.yaml" --markdown
+ur5_step "\`analyze robots/ur5_free_floating.yaml --json\`" ur5_free_floating.json \
+  analyze "$repo/robots/ur5_free_floating.yaml" --json
+md ""
+html "</ul>"
+# The imported YAML is the same model: its report equals the URDF's (but for the timing line).
+if [ -f "$out/analysis/ur5_imported.yaml" ] &&
+   "$bin" analyze "$repo/robots/ur5.urdf" 2>> "$ur5_log" | grep -v '^analysis time' > "$out/analysis/ur5_urdf.txt" &&
+   "$bin" analyze "$out/analysis/ur5_imported.yaml" 2>> "$ur5_log" | grep -v '^analysis time' > "$out/analysis/ur5_imported.txt"; then
+  if cmp -s "$out/analysis/ur5_urdf.txt" "$out/analysis/ur5_imported.txt"; then same="identical"; else same="**different**"; fi
+  md "Report of the imported YAML against the URDF's: $same ([URDF](analysis/ur5_urdf.txt), [imported](analysis/ur5_imported.txt))."
+  md ""
+  md "Verdicts, fixed base (the exact method of each is in the reports):"
+  md ""
+  md '```'
+  sed -n '3,/^$/p' "$out/analysis/ur5_urdf.txt" | sed '/^$/d' >> "$index"
+  md '```'
+  md ""
+  html "<p>Report of the imported YAML against the URDF's: $same.</p><pre>$(sed -n '3,/^$/p' "$out/analysis/ur5_urdf.txt" | esc)</pre>"
+fi
+if "$bin" analyze "$repo/robots/ur5_free_floating.yaml" > "$out/analysis/ur5_free_floating.txt" 2>> "$ur5_log"; then
+  md "Verdicts on the free-floating spacecraft (elbow passive; H* by momentum conservation, eqs. A2-A4), [text report](analysis/ur5_free_floating.txt):"
+  md ""
+  md '```'
+  sed -n '4,/^$/p' "$out/analysis/ur5_free_floating.txt" | sed '/^$/d' >> "$index"
+  md '```'
+  md ""
+  html "<p>Verdicts on the free-floating spacecraft (elbow passive):</p><pre>$(sed -n '4,/^$/p' "$out/analysis/ur5_free_floating.txt" | esc)</pre>"
+fi
+md "The failure scenario \`robots/scenarios/ur5_failure.yaml\` (shoulder pan joint failed, recoverable_stable, driven by"
+md "the recovery law (12) through the elbow) is simulated below: [ur5_failure](#ur5_failure)."
+md ""
+html "<p>The failure scenario <code>robots/scenarios/ur5_failure.yaml</code> is simulated below.</p>"
+
 # ------------------------------------------------------------------ simulations
 md "## Simulations"
 md ""
