@@ -40,17 +40,21 @@ struct Parameters {
 void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Parameters{});
 
 // Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum,
-// paper 1 eqs. A2-A4), by the Schur complement of the emitted full inertia.
+// paper 1 eqs. A2-A4): composite rigid body algorithm, H_bb = the root composite, eliminated in
+// closed form through the system CM (H*_ij = h_ij - f_i . f_j / M - n~_i^T I_cm^-1 n~_j).
 //   q [7]: coordinates
 //   H [7 x 7]: joint-space inertia H(q), symmetric
-// Operations: 700 mul, 644 add, 2 div, 14 calls
+// Operations: 575 mul, 498 add, 3 div, 14 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
+// Closed-form base elimination through the system CM: nu_b = -H_bb^-1 H_bq qd (zero momentum), one
+// Newton-Euler pass at nu_b, the base acceleration a_b = -H_bb^-1 w_0 that cancels the base wrench
+// w_0, tau = tau_q + H_bq^T a_b.
 //   q [7]: coordinates
 //   qd [7]: rates
 //   b [7]: C*(q, qd) qd
-// Operations: 1489 mul, 1253 add, 2 div, 14 calls
+// Operations: 979 mul, 768 add, 3 div, 14 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix of the free-floating system, C*_ij = sum_k c*_ijk qd_k with the Christoffel
@@ -64,14 +68,14 @@ void coriolis_matrix(const double* q, const double* qd, double* C, const Paramet
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [7]: coordinates
 //   qd [7]: rates
-// Operations: 798 mul, 742 add, 2 div, 14 calls
+// Operations: 673 mul, 596 add, 3 div, 14 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [7]: coordinates
 //   qd [7]: rates
 //   momentum_vector [7]: H* qd
-// Operations: 749 mul, 693 add, 2 div, 14 calls
+// Operations: 624 mul, 547 add, 3 div, 14 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -102,7 +106,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [7]: rates
 //   qdd [7]: accelerations
 //   tau [7]: generalized forces
-// Operations: 1292 mul, 1054 add, 2 div, 14 calls
+// Operations: 985 mul, 780 add, 3 div, 14 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd
@@ -111,7 +115,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [7]: rates
 //   tau [7]: generalized forces
 //   qdd [7]: accelerations
-// Operations: 1629 mul, 1358 add, 16 div, 14 calls
+// Operations: 1378 mul, 1120 add, 17 div, 14 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).
@@ -141,7 +145,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -155,7 +159,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -178,7 +182,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -192,7 +196,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -215,7 +219,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -229,7 +233,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -252,7 +256,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -266,7 +270,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -289,7 +293,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -303,7 +307,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -326,7 +330,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q7 sacrificed: tau~ =
@@ -340,7 +344,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q1 through the coupling
@@ -363,7 +367,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -377,7 +381,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -400,7 +404,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -414,7 +418,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -437,7 +441,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -451,7 +455,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -474,7 +478,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -488,7 +492,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -511,7 +515,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -525,7 +529,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -548,7 +552,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q7 sacrificed: tau~ =
@@ -562,7 +566,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q2 through the coupling
@@ -585,7 +589,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -599,7 +603,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -622,7 +626,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -636,7 +640,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -659,7 +663,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -673,7 +677,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -696,7 +700,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -710,7 +714,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -733,7 +737,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -747,7 +751,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -770,7 +774,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q7 sacrificed: tau~ =
@@ -784,7 +788,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q3 through the coupling
@@ -807,7 +811,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -821,7 +825,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -844,7 +848,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -858,7 +862,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -881,7 +885,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -895,7 +899,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -918,7 +922,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -932,7 +936,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -955,7 +959,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -969,7 +973,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -992,7 +996,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q7 sacrificed: tau~ =
@@ -1006,7 +1010,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q4 through the coupling
@@ -1029,7 +1033,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -1043,7 +1047,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -1066,7 +1070,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -1080,7 +1084,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1103,7 +1107,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -1117,7 +1121,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1140,7 +1144,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -1154,7 +1158,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1177,7 +1181,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
@@ -1191,7 +1195,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1214,7 +1218,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q7 sacrificed: tau~ =
@@ -1228,7 +1232,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q5 through the coupling
@@ -1251,7 +1255,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1265,7 +1269,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1288,7 +1292,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1302,7 +1306,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1325,7 +1329,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1339,7 +1343,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1362,7 +1366,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1376,7 +1380,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1399,7 +1403,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
@@ -1413,7 +1417,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling
@@ -1436,7 +1440,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q7 sacrificed: tau~ =
@@ -1450,7 +1454,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q6 through the coupling
@@ -1473,7 +1477,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q1 sacrificed: tau~ =
@@ -1487,7 +1491,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q7 through the coupling
@@ -1510,7 +1514,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q2 sacrificed: tau~ =
@@ -1524,7 +1528,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q7 through the coupling
@@ -1547,7 +1551,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q3 sacrificed: tau~ =
@@ -1561,7 +1565,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q7 through the coupling
@@ -1584,7 +1588,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q4 sacrificed: tau~ =
@@ -1598,7 +1602,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q7 through the coupling
@@ -1621,7 +1625,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q5 sacrificed: tau~ =
@@ -1635,7 +1639,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q7 through the coupling
@@ -1658,7 +1662,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1531 mul, 1295 add, 8 div, 14 calls
+// Operations: 1280 mul, 1057 add, 9 div, 14 calls
 Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q6 sacrificed: tau~ =
@@ -1672,7 +1676,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1579 mul, 1343 add, 8 div, 14 calls
+// Operations: 1328 mul, 1105 add, 9 div, 14 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q7 through the coupling

@@ -51,17 +51,21 @@ struct Parameters {
 void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Parameters{});
 
 // Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum,
-// paper 1 eqs. A2-A4), by the Schur complement of the emitted full inertia.
+// paper 1 eqs. A2-A4): composite rigid body algorithm, H_bb = the root composite, eliminated in
+// closed form through the system CM (H*_ij = h_ij - f_i . f_j / M - n~_i^T I_cm^-1 n~_j).
 //   q [2]: coordinates
 //   H [2 x 2]: joint-space inertia H(q), symmetric
-// Operations: 53 mul, 41 add, 2 div, 4 calls
+// Operations: 50 mul, 37 add, 2 div, 4 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
+// Closed-form base elimination through the system CM: nu_b = -H_bb^-1 H_bq qd (zero momentum), one
+// Newton-Euler pass at nu_b, the base acceleration a_b = -H_bb^-1 w_0 that cancels the base wrench
+// w_0, tau = tau_q + H_bq^T a_b.
 //   q [2]: coordinates
 //   qd [2]: rates
 //   b [2]: C*(q, qd) qd
-// Operations: 119 mul, 88 add, 2 div, 4 calls
+// Operations: 104 mul, 64 add, 2 div, 4 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix of the free-floating system, C*_ij = sum_k c*_ijk qd_k with the Christoffel
@@ -82,14 +86,14 @@ void christoffel(const double* q, double* gamma, const Parameters& p = Parameter
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [2]: coordinates
 //   qd [2]: rates
-// Operations: 61 mul, 49 add, 2 div, 4 calls
+// Operations: 58 mul, 45 add, 2 div, 4 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [2]: coordinates
 //   qd [2]: rates
 //   momentum_vector [2]: H* qd
-// Operations: 57 mul, 45 add, 2 div, 4 calls
+// Operations: 54 mul, 41 add, 2 div, 4 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -120,7 +124,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [2]: rates
 //   qdd [2]: accelerations
 //   tau [2]: generalized forces
-// Operations: 116 mul, 89 add, 2 div, 4 calls
+// Operations: 109 mul, 70 add, 2 div, 4 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd
@@ -129,7 +133,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [2]: rates
 //   tau [2]: generalized forces
 //   qdd [2]: accelerations
-// Operations: 124 mul, 93 add, 6 div, 4 calls
+// Operations: 116 mul, 80 add, 6 div, 4 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).
@@ -159,7 +163,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 121 mul, 90 add, 3 div, 4 calls
+// Operations: 113 mul, 77 add, 3 div, 4 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -173,7 +177,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 124 mul, 93 add, 3 div, 4 calls
+// Operations: 116 mul, 80 add, 3 div, 4 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -196,7 +200,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 121 mul, 90 add, 3 div, 4 calls
+// Operations: 113 mul, 77 add, 3 div, 4 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -210,7 +214,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 124 mul, 93 add, 3 div, 4 calls
+// Operations: 116 mul, 80 add, 3 div, 4 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling

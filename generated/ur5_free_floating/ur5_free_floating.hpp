@@ -44,17 +44,21 @@ struct Parameters {
 void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Parameters{});
 
 // Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum,
-// paper 1 eqs. A2-A4), by the Schur complement of the emitted full inertia.
+// paper 1 eqs. A2-A4): composite rigid body algorithm, H_bb = the root composite, eliminated in
+// closed form through the system CM (H*_ij = h_ij - f_i . f_j / M - n~_i^T I_cm^-1 n~_j).
 //   q [6]: coordinates
 //   H [6 x 6]: joint-space inertia H(q), symmetric
-// Operations: 541 mul, 489 add, 2 div, 12 calls
+// Operations: 429 mul, 361 add, 3 div, 12 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
+// Closed-form base elimination through the system CM: nu_b = -H_bb^-1 H_bq qd (zero momentum), one
+// Newton-Euler pass at nu_b, the base acceleration a_b = -H_bb^-1 w_0 that cancels the base wrench
+// w_0, tau = tau_q + H_bq^T a_b.
 //   q [6]: coordinates
 //   qd [6]: rates
 //   b [6]: C*(q, qd) qd
-// Operations: 1160 mul, 960 add, 2 div, 12 calls
+// Operations: 789 mul, 582 add, 3 div, 12 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix of the free-floating system, C*_ij = sum_k c*_ijk qd_k with the Christoffel
@@ -68,14 +72,14 @@ void coriolis_matrix(const double* q, const double* qd, double* C, const Paramet
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [6]: coordinates
 //   qd [6]: rates
-// Operations: 613 mul, 561 add, 2 div, 12 calls
+// Operations: 501 mul, 433 add, 3 div, 12 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [6]: coordinates
 //   qd [6]: rates
 //   momentum_vector [6]: H* qd
-// Operations: 577 mul, 525 add, 2 div, 12 calls
+// Operations: 465 mul, 397 add, 3 div, 12 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -106,7 +110,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [6]: rates
 //   qdd [6]: accelerations
 //   tau [6]: generalized forces
-// Operations: 1010 mul, 808 add, 2 div, 12 calls
+// Operations: 793 mul, 592 add, 3 div, 12 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd) by an emitted L D L^T of H (no heap). Status::singular (qdd
@@ -115,7 +119,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [6]: rates
 //   tau [6]: generalized forces
 //   qdd [6]: accelerations
-// Operations: 1255 mul, 1031 add, 14 div, 12 calls
+// Operations: 1058 mul, 828 add, 15 div, 12 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).

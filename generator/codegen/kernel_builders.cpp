@@ -200,6 +200,13 @@ class Builder {
     }
   }
 
+  // Free-floating kernel body from SpatialRecursions::reduced_dynamics (closed-form base
+  // elimination through the system CM, one straight-line program): H* into `inertia_array`
+  // and/or H* qdd + C* qd (qdd = 0 unless `with_accelerations`) into `force_array`, then the
+  // definiteness check of H_bb, which zeroes them when it fails.
+  KernelSpec reduced_kernel(const std::string& name, const std::string& doc, std::vector<KernelArgument> args,
+                            const std::vector<ex>& base_twist, const std::string& inertia_array,
+                            const std::string& force_array, bool with_accelerations);
   std::vector<ex> generic_bias() const;
   void build_generic_dynamics();
   void build_drive_inverse_dynamics(const std::vector<ex>& base_acceleration,
@@ -239,6 +246,39 @@ std::vector<ex> Builder::generic_bias() const {
     b[i] = hdot_qd - dT / 2;
   }
   return b;
+}
+
+KernelSpec Builder::reduced_kernel(const std::string& name, const std::string& doc, std::vector<KernelArgument> args,
+                                   const std::vector<ex>& base_twist, const std::string& inertia_array,
+                                   const std::string& force_array, bool with_accelerations) {
+  SpatialRecursions recursions(d_.kinematics, base_twist);
+  std::vector<ProgramInput> accelerations;
+  std::vector<ex> qdd;
+  if (with_accelerations)
+    for (int i = 0; i < n_; ++i) {
+      symbol a(fmt::format("qdd{}", i));
+      accelerations.push_back({a, fmt::format("qdd[{}]", i), false});
+      qdd.push_back(a);
+    }
+  const bool forces = !force_array.empty();
+  SpatialRecursions::ReducedDynamics reduced =
+      recursions.reduced_dynamics(!inertia_array.empty(), forces ? rate_symbols() : std::vector<ex>{}, qdd);
+  std::vector<ProgramOutput> outs;
+  if (!inertia_array.empty()) symmetric_outputs(outs, reduced.inertia, inertia_array);
+  if (forces) vector_outputs(outs, reduced.forces, force_array);
+  vector_outputs(outs, reduced.definiteness, "definiteness");
+  StraightLineProgram program(inputs(forces, accelerations), outs, "t", recursions.bindings());
+  KernelSpec k;
+  k.name = name;
+  k.doc = doc;
+  k.args = std::move(args);
+  k.count = program.count() + base_definite_count(result_.base_dim);
+  k.body = fmt::format("  double definiteness[{}];\n", reduced.definiteness.size()) +
+           trig_preamble({&program}, k.count) + program.emit(0) + "  if (!base_definite(definiteness)) {\n";
+  if (!inertia_array.empty()) k.body += fmt::format("    for (int i = 0; i < dof * dof; ++i) {}[i] = 0.0;\n", inertia_array);
+  if (forces) k.body += fmt::format("    for (int i = 0; i < dof; ++i) {}[i] = 0.0;\n", force_array);
+  k.body += "  }\n";
+  return k;
 }
 
 const char* kH = "joint-space inertia H(q), symmetric";
@@ -411,7 +451,14 @@ void Builder::build_free_floating_dynamics() {
       "void", "", fast_ ? crba.bindings() : Bindings{}));
   const OperationCount full_count = result_.kernels.back().count;
 
-  {
+  if (fast_) {
+    result_.kernels.push_back(reduced_kernel(
+        "mass_matrix",
+        "Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum, paper 1 "
+        "eqs. A2-A4): composite rigid body algorithm, H_bb = the root composite, eliminated in closed form through "
+        "the system CM (H*_ij = h_ij - f_i . f_j / M - n~_i^T I_cm^-1 n~_j).",
+        {in("q", n_, 1, "coordinates"), out("H", n_, n_, kH), parameters()}, base_twist, "H", "", false));
+  } else {
     KernelSpec k;
     k.name = "mass_matrix";
     k.doc = "Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum, "
@@ -423,128 +470,102 @@ void Builder::build_free_floating_dynamics() {
     result_.kernels.push_back(k);
   }
 
-  std::vector<ex> c(full);
-  if (!fast_) {
-    // Full bias in quasi-velocity form nu = (nu_b, qd): c = Hdot nu - dT/dq (joint rows) plus the
-    // Euler-Poincare terms of the base rows (force w x p_v, torque w x p_w + v x p_v, p = Hf nu).
-    for (int j = 0; j < n_; ++j) nu.push_back(d_.coordinates[j].qd);
-    MomentumDerivatives m = momentum_derivatives(Hf, nu, d_.coordinates);
-    for (int i = 0; i < full; ++i) {
-      ex hdot_nu = 0;
-      for (int k = 0; k < n_; ++k) hdot_nu += m.by_coordinate[i][k] * d_.coordinates[k].qd;
-      c[i] = hdot_nu;
+  if (fast_) {
+    const std::string reduction =
+        " Closed-form base elimination through the system CM: nu_b = -H_bb^-1 H_bq qd (zero momentum), one "
+        "Newton-Euler pass at nu_b, the base acceleration a_b = -H_bb^-1 w_0 that cancels the base wrench w_0, "
+        "tau = tau_q + H_bq^T a_b.";
+    result_.helpers.push_back(reduced_kernel(
+        "inertia_and_bias", "H* and b* = C* qd from one program (shared subexpressions)." + reduction,
+        {in("q", n_, 1, ""), in("qd", n_, 1, ""), out("H", n_, n_, ""), out("b", n_, 1, ""), parameters()}, base_twist,
+        "H", "b", false));
+    result_.helpers.back().is_public = false;
+    if (!has_extra_forces()) {
+      result_.helpers.push_back(reduced_kernel(
+          "free_floating_inverse_dynamics", "tau = H* qdd + C* qd." + reduction,
+          {in("q", n_, 1, ""), in("qd", n_, 1, ""), in("qdd", n_, 1, ""), out("tau", n_, 1, ""), parameters()},
+          base_twist, "", "tau", true));
+      result_.helpers.back().is_public = false;
     }
-    for (int k = 0; k < n_; ++k) {
-      ex dT = 0;
-      for (int i = 0; i < full; ++i) dT += nu[i] * m.by_coordinate[i][k];
-      c[nb + k] -= dT / 2;
-    }
-    const std::vector<ex>& p = m.momentum;
-    if (planar) {  // nu_b = (vx, vy, w)
-      c[0] += -nu[2] * p[1];
-      c[1] += nu[2] * p[0];
-      c[2] += nu[0] * p[1] - nu[1] * p[0];
-    } else {  // nu_b = (v, w)
-      auto cross = [](const ex a[3], const ex b[3], int r) {
-        return a[(r + 1) % 3] * b[(r + 2) % 3] - a[(r + 2) % 3] * b[(r + 1) % 3];
-      };
-      const ex v[3] = {nu[0], nu[1], nu[2]}, w[3] = {nu[3], nu[4], nu[5]};
-      const ex pv[3] = {p[0], p[1], p[2]}, pw[3] = {p[3], p[4], p[5]};
-      for (int r = 0; r < 3; ++r) {
-        c[r] += cross(w, pv, r);
-        c[3 + r] += cross(w, pw, r) + cross(v, pv, r);
+    result_.kernels.push_back(reduced_kernel(
+        "bias", "Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum)." + reduction,
+        {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("b", n_, 1, "C*(q, qd) qd"), parameters()},
+        base_twist, "", "b", false));
+  } else {
+    // Lagrangian path (no spatial recursions): the full inertia and bias, eliminated numerically.
+    std::vector<ex> c(full);
+    {
+      // Full bias in quasi-velocity form nu = (nu_b, qd): c = Hdot nu - dT/dq (joint rows) plus the
+      // Euler-Poincare terms of the base rows (force w x p_v, torque w x p_w + v x p_v, p = Hf nu).
+      for (int j = 0; j < n_; ++j) nu.push_back(d_.coordinates[j].qd);
+      MomentumDerivatives m = momentum_derivatives(Hf, nu, d_.coordinates);
+      for (int i = 0; i < full; ++i) {
+        ex hdot_nu = 0;
+        for (int k = 0; k < n_; ++k) hdot_nu += m.by_coordinate[i][k] * d_.coordinates[k].qd;
+        c[i] = hdot_nu;
+      }
+      for (int k = 0; k < n_; ++k) {
+        ex dT = 0;
+        for (int i = 0; i < full; ++i) dT += nu[i] * m.by_coordinate[i][k];
+        c[nb + k] -= dT / 2;
+      }
+      const std::vector<ex>& p = m.momentum;
+      if (planar) {  // nu_b = (vx, vy, w)
+        c[0] += -nu[2] * p[1];
+        c[1] += nu[2] * p[0];
+        c[2] += nu[0] * p[1] - nu[1] * p[0];
+      } else {  // nu_b = (v, w)
+        auto cross = [](const ex a[3], const ex b[3], int r) {
+          return a[(r + 1) % 3] * b[(r + 2) % 3] - a[(r + 2) % 3] * b[(r + 1) % 3];
+        };
+        const ex v[3] = {nu[0], nu[1], nu[2]}, w[3] = {nu[3], nu[4], nu[5]};
+        const ex pv[3] = {p[0], p[1], p[2]}, pw[3] = {p[3], p[4], p[5]};
+        for (int r = 0; r < 3; ++r) {
+          c[r] += cross(w, pv, r);
+          c[3 + r] += cross(w, pw, r) + cross(v, pv, r);
+        }
       }
     }
-  }
-  outs.clear();
-  SpatialRecursions recursions(d_.kinematics, base_twist);
-  if (fast_) {
-    symmetric_outputs(outs, recursions.inertia(), "Hf", 0);
-    vector_outputs(outs, recursions.newton_euler(rate_symbols(), zeros()), "c", 1);
-  } else {
+    outs.clear();
     symmetric_outputs(outs, Hf, "Hf", 0);
     vector_outputs(outs, c, "c", 1);
-  }
-  {
-    StraightLineProgram program(inputs(true, twist), outs, "t", fast_ ? recursions.bindings() : Bindings{});
-    KernelSpec k;
-    k.name = "inertia_and_bias";
-    k.is_public = false;
-    k.doc = "H* and b* = c_q - X^T c_b: the full bias c (quasi-velocity form with the Euler-Poincare terms) "
-            "at the momentum-conserving base twist nu_b = -X qd, X = H_bb^-1 H_bq, reduced like H.";
-    k.args = {in("q", n_, 1, ""), in("qd", n_, 1, ""), out("H", n_, n_, ""), out("b", n_, 1, ""), parameters()};
-    k.count = program.count();
-    std::string pre = trig_preamble({&program}, k.count);
-    k.body = "  double Hf[full_dim * full_dim];\n  double X[base_dim * dof];\n  double nu[base_dim];\n"
-             "  double c[full_dim];\n" +
-             pre + program.emit(0) +
-             "  eliminate_base(Hf, X, H);\n"
-             "  for (int r = 0; r < base_dim; ++r) {\n"
-             "    double v = 0.0;\n"
-             "    for (int j = 0; j < dof; ++j) v -= X[r * dof + j] * qd[j];\n"
-             "    nu[r] = v;\n"
-             "  }\n" +
-             program.emit(1) +
-             "  for (int j = 0; j < dof; ++j) {\n"
-             "    double t = c[base_dim + j];\n"
-             "    for (int r = 0; r < base_dim; ++r) t -= X[r * dof + j] * c[r];\n"
-             "    b[j] = t;\n"
-             "  }\n";
-    k.count += eliminate_base_count(nb, n_) + matrix_vector_count(nb, n_) + matrix_vector_count(n_, nb);
-    result_.helpers.push_back(k);
-    if (fast_ && !has_extra_forces()) {
-      // Inverse dynamics without forming H*: the full equations H_bb a_b + H_bq qdd + c_b = 0 (no
-      // force on the base) and tau = H_qb a_b + H_qq qdd + c_q at the zero-momentum base twist
-      // nu_b = -H_bb^-1 H_bq qd give tau = H_qq qdd + c_q - H_bq^T H_bb^-1 (H_bq qdd + c_b), two
-      // closed-form base solves instead of the base_dim x dof elimination and the Schur complement.
-      KernelSpec id;
-      id.name = "free_floating_inverse_dynamics";
-      id.is_public = false;
-      id.doc = "tau = H* qdd + b* through the full equations (two base solves, no Schur complement).";
-      id.args = {in("q", n_, 1, ""), in("qd", n_, 1, ""), in("qdd", n_, 1, ""), out("tau", n_, 1, ""), parameters()};
-      id.count = program.count();
-      std::string id_pre = trig_preamble({&program}, id.count);
-      id.body = "  double Hf[full_dim * full_dim];\n  double nu[base_dim];\n  double c[full_dim];\n" + id_pre +
-                program.emit(0) +
-                "  BaseInverse inverse;\n"
-                "  if (!base_inverse(Hf, inverse)) {\n"
-                "    for (int i = 0; i < dof; ++i) tau[i] = 0.0;\n"
-                "    return;\n"
-                "  }\n"
-                "  double r[base_dim];\n"
-                "  for (int b = 0; b < base_dim; ++b) {\n"
-                "    double v = 0.0;\n"
-                "    for (int j = 0; j < dof; ++j) v -= Hf[b * full_dim + base_dim + j] * qd[j];\n"
-                "    r[b] = v;\n"
-                "  }\n"
-                "  base_solve(inverse, r, nu);\n" +
-                program.emit(1) +
-                "  double a[base_dim];\n"
-                "  for (int b = 0; b < base_dim; ++b) {\n"
-                "    double v = c[b];\n"
-                "    for (int j = 0; j < dof; ++j) v += Hf[b * full_dim + base_dim + j] * qdd[j];\n"
-                "    r[b] = v;\n"
-                "  }\n"
-                "  base_solve(inverse, r, a);\n"
-                "  for (int i = 0; i < dof; ++i) {\n"
-                "    double t = c[base_dim + i];\n"
-                "    for (int j = 0; j < dof; ++j) t += Hf[(base_dim + i) * full_dim + base_dim + j] * qdd[j];\n"
-                "    for (int b = 0; b < base_dim; ++b) t -= Hf[b * full_dim + base_dim + i] * a[b];\n"
-                "    tau[i] = t;\n"
-                "  }\n";
-      id.count += base_inverse_count(nb) + base_solve_count(nb) + base_solve_count(nb) +
-                  matrix_vector_count(nb, n_) + matrix_vector_count(nb, n_) + matrix_vector_count(n_, n_) + matrix_vector_count(n_, nb);
-      result_.helpers.push_back(id);
+    {
+      StraightLineProgram program(inputs(true, twist), outs, "t");
+      KernelSpec k;
+      k.name = "inertia_and_bias";
+      k.is_public = false;
+      k.doc = "H* and b* = c_q - X^T c_b: the full bias c (quasi-velocity form with the Euler-Poincare terms) "
+              "at the momentum-conserving base twist nu_b = -X qd, X = H_bb^-1 H_bq, reduced like H.";
+      k.args = {in("q", n_, 1, ""), in("qd", n_, 1, ""), out("H", n_, n_, ""), out("b", n_, 1, ""), parameters()};
+      k.count = program.count();
+      std::string pre = trig_preamble({&program}, k.count);
+      k.body = "  double Hf[full_dim * full_dim];\n  double X[base_dim * dof];\n  double nu[base_dim];\n"
+               "  double c[full_dim];\n" +
+               pre + program.emit(0) +
+               "  eliminate_base(Hf, X, H);\n"
+               "  for (int r = 0; r < base_dim; ++r) {\n"
+               "    double v = 0.0;\n"
+               "    for (int j = 0; j < dof; ++j) v -= X[r * dof + j] * qd[j];\n"
+               "    nu[r] = v;\n"
+               "  }\n" +
+               program.emit(1) +
+               "  for (int j = 0; j < dof; ++j) {\n"
+               "    double t = c[base_dim + j];\n"
+               "    for (int r = 0; r < base_dim; ++r) t -= X[r * dof + j] * c[r];\n"
+               "    b[j] = t;\n"
+               "  }\n";
+      k.count += eliminate_base_count(nb, n_) + matrix_vector_count(nb, n_) + matrix_vector_count(n_, nb);
+      result_.helpers.push_back(k);
     }
-  }
-  {
-    KernelSpec k;
-    k.name = "bias";
-    k.doc = "Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).";
-    k.args = {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("b", n_, 1, "C*(q, qd) qd"), parameters()};
-    k.body = "  double H[dof * dof];\n  inertia_and_bias(q, qd, H, b, p);\n";
-    k.count = find("inertia_and_bias").count;
-    result_.kernels.push_back(k);
+    {
+      KernelSpec k;
+      k.name = "bias";
+      k.doc = "Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).";
+      k.args = {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("b", n_, 1, "C*(q, qd) qd"), parameters()};
+      k.body = "  double H[dof * dof];\n  inertia_and_bias(q, qd, H, b, p);\n";
+      k.count = find("inertia_and_bias").count;
+      result_.kernels.push_back(k);
+    }
   }
 
   // Inertia derivatives: dHf/dq_k symbolically, dH*/dq_k numerically (numeric_blocks).

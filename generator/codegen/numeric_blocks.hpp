@@ -24,6 +24,7 @@ OperationCount ldlt_solve_count(int n);
 OperationCount eliminate_base_count(int base_dim, int dof);
 OperationCount base_inverse_count(int base_dim);  // BaseInverse of the free-floating source
 OperationCount base_solve_count(int base_dim);
+OperationCount base_definite_count(int base_dim);  // base_definite of the free-floating source
 OperationCount reduced_inertia_derivative_count(int base_dim, int dof);  // one coordinate
 OperationCount christoffel_from_derivatives_count(int dof);
 OperationCount coriolis_from_christoffel_count(int dof);

@@ -58,10 +58,35 @@ class SpatialRecursions {
   // spatial form).
   GiNaC::ex kinetic_energy() const { return kinetic_energy_; }
   // newton_euler uses Khalil's customized form (classical accelerations; angular velocity,
-  // angular and linear acceleration propagated, no linear velocity) where it applies: fixed base,
-  // revolute joints whose axes pass through their link-frame origins. This forces the spatial
+  // angular and linear acceleration propagated, no linear velocity) where it applies: revolute
+  // joints whose axes pass through their link-frame origins (a floating base enters as its
+  // angular velocity and the classical acceleration w_0 x v_0 of its origin). This forces the spatial
   // form (which also yields the kinetic energy).
   void use_spatial_form() { spatial_only_ = true; }
+
+  // Free-floating base at zero momentum (paper 1 eqs. A2-A4), in closed form through the system
+  // CM instead of a numeric 6x6 elimination. The base block of the full inertia is the CRBA's
+  // root composite, H_bb = [M 1, -M [c]x; M [c]x, A] (c = h / M the system CM), and the columns
+  // of H_bq are the joints' composite forces F_j = I^c_j s_j carried to the base, (f_j, n_j).
+  // With the moment about the system CM n~_j = n_j - c x f_j and I_cm = A - M (|c|^2 1 - c c^T)
+  // = L D L^T (symbolic, unit lower L):
+  //   H*_ij = H_qq,ij - f_i . f_j / M - y_i . D^-1 y_j,   y_j = L^-1 n~_j,
+  //   H_bb^-1 (f, n) = (f / M + c x x_w, x_w),  x_w = I_cm^-1 (n - c x f).
+  // Forces (joint rates qd, accelerations qdd): the base twist nu_b = -H_bb^-1 H_bq qd (zero
+  // momentum), one Newton-Euler pass at nu_b with zero base acceleration (base rows: the base
+  // wrench w_0 = H_bq qdd + c_b, joint rows H_qq qdd + c_q), the base acceleration
+  // a_b = -H_bb^-1 w_0 that makes the base wrench vanish, and tau = (H_qq qdd + c_q) + H_bq^T a_b
+  // = H* qdd + C* qd. `definiteness`: (M, A_xx, A_yy, A_zz, D_0, D_1, D_2) for a spatial base,
+  // (M, A_zz, I_cm,zz) for a planar one; H_bb is positive definite iff M > 0 and every D_k > 0
+  // (the kernels compare them to the largest diagonal entry before trusting the result).
+  // Requires the constructor's base twist (placeholders; it is replaced by nu_b).
+  struct ReducedDynamics {
+    GiNaC::matrix inertia;            // H* (empty unless asked)
+    std::vector<GiNaC::ex> forces;    // H* qdd + C* qd (empty unless asked)
+    std::vector<GiNaC::ex> definiteness;
+  };
+  ReducedDynamics reduced_dynamics(bool with_inertia, const std::vector<GiNaC::ex>& qd = {},
+                                   const std::vector<GiNaC::ex>& qdd = {});
 
   const Bindings& bindings() const { return bindings_; }
 
