@@ -70,7 +70,8 @@ std::string render_text(const AnalysisReport& r) {
     out += fmt::format("  output controllability (eqs. 2-6): rank F = {} of {} generically [{}; {}]\n", oc.rank_generic,
                        oc.rank_full, oc.matrix, oc.method);
     if (oc.rank_generic == oc.rank_full) {
-      if (!oc.drops_somewhere) out += "    the rank never drops\n";
+      // (drops_where without drops_somewhere: where it drops was not computed, not "never")
+      if (!oc.drops_somewhere && oc.drops_where.empty()) out += "    the rank never drops\n";
       for (const auto& d : oc.drops_where) out += "    rank drops where " + d + "\n";
     }
     out += "  ignorability (eqs. 14-16):\n";
