@@ -4,7 +4,8 @@
 // CM on joint i's axis at the joint, angular velocity w_{i-1} + n_i theta_m_i_dot z_i, eq. 2;
 // inertia I_m about the axis, I_transverse across it) - must equal 1/2 Theta_dot' H Theta_dot at
 // random states, which determines the symmetric H completely; for the free-floating base the
-// base twist the model predicts must give zero total momentum, rotors included (eqs. 23-26).
+// base twist the model predicts must give zero total momentum, rotors included (eqs. 23-26); the
+// attitude-controlled (reaction-wheel, eq. 27) variant takes the base's body rates as coordinates.
 // Exactly: H_q,theta_m strictly upper triangular for the fixed base (31a), not free-floating (31b).
 #include "generator/analysis/decoupling_matrix.hpp"
 #include "generator/description/description_reader.hpp"
@@ -15,7 +16,9 @@
 
 #include <Eigen/Dense>
 
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -74,13 +77,24 @@ EnergyAndMomentum reference_energy(const reference::NumericRobot& robot, const s
   return out;
 }
 
+// The free-floating test robot with another base mode (same spacecraft and arm).
+RobotDescription with_base_mode(const std::string& name, const std::string& mode) {
+  std::ifstream in(robot_path(name));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string from = "mode: free-floating";
+  s.replace(s.find(from), from.size(), "mode: " + mode);
+  return parse_robot_description(s, name + "_" + mode + ".yaml");
+}
+
 struct Fixture {
   RobotDescription robot;
   SymbolicDynamics dynamics;
   reference::NumericRobot numeric;
   std::vector<Rotor> rotors;
-  explicit Fixture(const std::string& name)
-      : robot(read_robot_description(robot_path(name))), dynamics(derive_dynamics(robot)), numeric(reference::numeric_robot(robot)) {
+  explicit Fixture(const std::string& name, const std::string& base_mode = "")
+      : robot(base_mode.empty() ? read_robot_description(robot_path(name)) : with_base_mode(name, base_mode)), dynamics(derive_dynamics(robot)), numeric(reference::numeric_robot(robot)) {
     // The rigid reference must not see the rotors' masses: they are separate bodies here.
     for (const LinkDescription& link : robot.links)
       rotors.push_back({value(link.motor->gear_ratio, robot), value(link.motor->rotor_mass, robot),
@@ -92,42 +106,55 @@ struct Fixture {
 
 TEST_CASE("spatial flexible joints: kinetic energy of links and rotors equals 1/2 Theta_dot' H Theta_dot",
           "[flexible][spatial]") {
-  for (const std::string name : {"spatial_3r_fixed", "spatial_3r_free_floating"}) {
-    Fixture f(name);
+  for (const auto& [name, mode] : std::vector<std::pair<std::string, std::string>>{
+           {"spatial_3r_fixed", ""}, {"spatial_3r_free_floating", ""}, {"spatial_3r_free_floating", "attitude-controlled"}}) {
+    Fixture f(name, mode);
     const std::size_t n = f.robot.links.size();
-    REQUIRE(f.dynamics.dof() == 2 * n);  // [q; theta_m], the base eliminated or fixed
+    // [q; theta_m] after the base (fixed or eliminated); attitude-controlled: the base's body
+    // angular velocity first (eq. 27), its translation eliminated.
+    const bool attitude = f.robot.base.mode == BaseMode::attitude_controlled;
+    const std::size_t offset = attitude ? 3 : 0, dof = offset + 2 * n;
+    REQUIRE(f.dynamics.dof() == dof);
     DynamicsEvaluator evaluator(f.dynamics);
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> angle(-3, 3), rate(-2, 2);
     for (int sample = 0; sample < 40; ++sample) {
-      std::vector<double> theta(2 * n), theta_dot(2 * n);
+      std::vector<double> theta(dof), theta_dot(dof);
       for (auto& x : theta) x = angle(rng);
       for (auto& x : theta_dot) x = rate(rng);
       const NumericDynamics model = evaluator.evaluate(theta, theta_dot);
-      Eigen::VectorXd q(n), qd(n), motor_rates(n), all_rates(2 * n);
+      Eigen::VectorXd q(n), qd(n), motor_rates(n), all_rates(dof);
       for (std::size_t i = 0; i < n; ++i) {
-        q[i] = theta[i], qd[i] = theta_dot[i], motor_rates[i] = theta_dot[n + i];
+        q[i] = theta[offset + i], qd[i] = theta_dot[offset + i], motor_rates[i] = theta_dot[offset + n + i];
       }
-      for (std::size_t i = 0; i < 2 * n; ++i) all_rates[i] = theta_dot[i];
-      Eigen::MatrixXd H(2 * n, 2 * n);
-      for (std::size_t r = 0; r < 2 * n; ++r)
-        for (std::size_t c = 0; c < 2 * n; ++c) H(r, c) = model.H[r][c];
+      for (std::size_t i = 0; i < dof; ++i) all_rates[i] = theta_dot[i];
+      Eigen::MatrixXd H(dof, dof);
+      for (std::size_t r = 0; r < dof; ++r)
+        for (std::size_t c = 0; c < dof; ++c) H(r, c) = model.H[r][c];
       reference::BaseMotion base;  // base frame = world at this instant
       if (f.robot.base.mode == BaseMode::free_floating) {
-        REQUIRE(model.base_angular_velocity);
         REQUIRE(model.base_linear_velocity);
+        REQUIRE(model.base_angular_velocity);
         for (int k = 0; k < 3; ++k) {
-          base.angular_velocity[k] = (*model.base_angular_velocity)[static_cast<std::size_t>(k)];
           base.velocity[k] = (*model.base_linear_velocity)[static_cast<std::size_t>(k)];
+          base.angular_velocity[k] = (*model.base_angular_velocity)[static_cast<std::size_t>(k)];
         }
       }
+      if (attitude) {
+        // The base turns with the commanded body rates; its CM velocity is whatever keeps the
+        // linear momentum zero: a uniform velocity v0 adds M v0 to it, so v0 = -P(v0 = 0) / M.
+        for (int k = 0; k < 3; ++k) base.angular_velocity[k] = theta_dot[static_cast<std::size_t>(k)];
+        double total_mass = f.numeric.base.mass;
+        for (std::size_t i = 0; i < n; ++i) total_mass += f.numeric.links[i].mass + f.rotors[i].mass;
+        base.velocity = -reference_energy(f.numeric, f.rotors, base, q, qd, motor_rates).linear / total_mass;
+      }
       const EnergyAndMomentum ref = reference_energy(f.numeric, f.rotors, base, q, qd, motor_rates);
-      CAPTURE(name, sample);
+      CAPTURE(name, mode, sample);
       CHECK(0.5 * all_rates.dot(H * all_rates) == Approx(ref.kinetic_energy).epsilon(1e-10));
       CHECK(model.kinetic_energy == Approx(ref.kinetic_energy).epsilon(1e-10));
+      const double scale = std::sqrt(2 * ref.kinetic_energy) * 10;
+      // Zero momentum, rotors included, is what eliminated the free-floating base (eqs. 23-26).
       if (f.robot.base.mode == BaseMode::free_floating) {
-        // Zero momentum, rotors included, is what eliminated the base (eqs. 23-26).
-        const double scale = std::sqrt(2 * ref.kinetic_energy) * 10;
         CHECK(ref.linear.norm() < 1e-10 * scale);
         CHECK(ref.angular.norm() < 1e-10 * scale);
       }
