@@ -139,7 +139,7 @@ void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{})
 //   q [6]: coordinates
 //   qd [6]: rates
 //   b [6]: C(q, qd) qd
-// Operations: 315 mul, 258 add, 0 div, 10 calls
+// Operations: 312 mul, 251 add, 0 div, 10 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that
@@ -169,7 +169,7 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [6]: rates
 //   qdd [6]: accelerations
 //   tau [6]: generalized forces
-// Operations: 330 mul, 282 add, 0 div, 10 calls
+// Operations: 327 mul, 275 add, 0 div, 10 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Joint torques with the drive and load data (Khalil's customized Newton-Euler in link frames): tau
@@ -179,7 +179,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [6]: rates
 //   qdd [6]: accelerations
 //   tau [6]: joint torques
-// Operations: 342 mul, 306 add, 0 div, 10 calls
+// Operations: 339 mul, 299 add, 0 div, 10 calls
 void inverse_dynamics_with_drives(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd - forces) by an emitted L D L^T of H (no heap).
@@ -188,7 +188,7 @@ void inverse_dynamics_with_drives(const double* q, const double* qd, const doubl
 //   qd [6]: rates
 //   tau [6]: generalized forces
 //   qdd [6]: accelerations
-// Operations: 860 mul, 578 add, 16 div, 20 calls
+// Operations: 857 mul, 569 add, 16 div, 20 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (fixed base: world).
@@ -218,7 +218,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -232,7 +232,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -255,7 +255,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -269,7 +269,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -292,7 +292,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -306,7 +306,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -329,7 +329,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -343,7 +343,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -366,7 +366,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -380,7 +380,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -403,7 +403,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -417,7 +417,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -440,7 +440,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -454,7 +454,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -477,7 +477,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -491,7 +491,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -514,7 +514,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -528,7 +528,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -551,7 +551,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -565,7 +565,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -588,7 +588,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -602,7 +602,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -625,7 +625,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -639,7 +639,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -662,7 +662,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -676,7 +676,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -699,7 +699,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -713,7 +713,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -736,7 +736,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -750,7 +750,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -773,7 +773,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -787,7 +787,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -810,7 +810,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -824,7 +824,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -847,7 +847,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -861,7 +861,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -884,7 +884,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -898,7 +898,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -921,7 +921,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -935,7 +935,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -958,7 +958,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -972,7 +972,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -995,7 +995,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -1009,7 +1009,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1032,7 +1032,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -1046,7 +1046,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1069,7 +1069,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -1083,7 +1083,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1106,7 +1106,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
@@ -1120,7 +1120,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1143,7 +1143,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1157,7 +1157,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1180,7 +1180,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1194,7 +1194,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1217,7 +1217,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1231,7 +1231,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1254,7 +1254,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1268,7 +1268,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1291,7 +1291,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 795 mul, 537 add, 9 div, 20 calls
+// Operations: 792 mul, 528 add, 9 div, 20 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
@@ -1305,7 +1305,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 830 mul, 572 add, 9 div, 20 calls
+// Operations: 827 mul, 563 add, 9 div, 20 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling

@@ -374,16 +374,29 @@ std::vector<ex> SpatialRecursions::newton_euler_classical(const std::vector<ex>&
     set_U();
     base_force = body_force(bodies_[0]);
   }
-  std::vector<Motion> f(n);  // (moment about the origin, force)
+  auto is_zero = [](const V3& v) { return v[0].is_zero() && v[1].is_zero() && v[2].is_zero(); };
+  // f[k]: moment about the origin and the force WITHOUT its m_k dV_k part, which the backward
+  // pass adds as (sum of the masses carried) dV_k: across a joint whose link origin coincides
+  // with its parent's (r_k = 0, as at a spherical wrist), dV_k = E^T dV_(k-1), so
+  // E (m dV_k) = m dV_(k-1) and the masses are summed instead of rotating their forces back.
+  std::vector<Motion> f(n);
+  std::vector<V3> link_dV(n);
   for (std::size_t k = 0; k < n; ++k) {
     const LocalTransform& X = placements_[k];
     const V3& z = axes_[k].w;
     dV = bind(transpose_times(X.rotation, add(dV, U_times(X.offset))), "dV");
+    link_dV[k] = dV;
     V3 w_parent = bind(transpose_times(X.rotation, w), "wp");
     w = bind(add(w_parent, scale(z, qd[k])), "w");
     dw = bind(add(transpose_times(X.rotation, dw), add(scale(z, qdd[k]), scale(cross(w_parent, z), qd[k]))), "dw");
     set_U();
-    Motion fk = body_force(bodies_[k + 1]);
+    const BodyInertia& I = bodies_[k + 1];
+    Motion fk = body_force(I);
+    fk.v = U_times(I.h);
+    // The last link's U serves only U MS; with a general MS, dw x MS + w x (w x MS) needs three
+    // additions fewer (and three multiplications more) than forming U.
+    if (k + 1 == n && !I.h[0].is_zero() && !I.h[1].is_zero() && !I.h[2].is_zero())
+      fk.v = add(cross(dw, I.h), cross(w, bind(cross(w, I.h), "wh")));
     if (k < external_wrenches.size() && !external_wrenches[k].empty()) {
       const std::vector<ex>& e = external_wrenches[k];  // (fx, fy, fz, mx, my, mz), link frame
       fk = Motion{sub(fk.w, V3{e[3], e[4], e[5]}), sub(fk.v, V3{e[0], e[1], e[2]})};
@@ -392,10 +405,24 @@ std::vector<ex> SpatialRecursions::newton_euler_classical(const std::vector<ex>&
   }
   std::vector<ex> tau(base.size() + n);
   Motion total{{0, 0, 0}, {0, 0, 0}};
+  ex carried_mass = 0;
   for (std::size_t k = n; k-- > 0;) {
+    carried_mass = bind(carried_mass + bodies_[k + 1].m, "Mc");
     total = bind(Motion{add(f[k].w, total.w), add(f[k].v, total.v)}, "nf");
     tau[base.size() + k] = dot(axes_[k].w, total.w);
-    if (k > 0 || !base.empty()) total = bind(to_parent(placements_[k], total), "nf");
+    if (k == 0 && base.empty()) break;
+    if (k > 0 && is_zero(placements_[k].offset)) {
+      const auto& E = placements_[k].rotation;
+      auto times = [&](const V3& a) {
+        return V3{E[0] * a[0] + E[1] * a[1] + E[2] * a[2], E[3] * a[0] + E[4] * a[1] + E[5] * a[2],
+                  E[6] * a[0] + E[7] * a[1] + E[8] * a[2]};
+      };
+      total = bind(Motion{times(total.w), times(total.v)}, "nf");
+      continue;
+    }
+    total.v = bind(add(total.v, scale(link_dV[k], carried_mass)), "nf");
+    carried_mass = 0;
+    total = bind(to_parent(placements_[k], total), "nf");
   }
   if (!base.empty()) {
     total = Motion{add(total.w, base_force.w), add(total.v, base_force.v)};
