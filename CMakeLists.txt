@@ -63,6 +63,10 @@ file(GLOB_RECURSE GENERATED_SOURCES CONFIGURE_DEPENDS generated/*.cpp)
 add_library(recoverdyn_runtime STATIC ${RUNTIME_SOURCES} ${GENERATED_SOURCES})
 target_include_directories(recoverdyn_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(recoverdyn_runtime PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp Boost::boost)
+# Stiff integration (issue 6): SUNDIALS CVODE BDF with the dense direct solver (libsundials-dev).
+find_package(SUNDIALS 6 REQUIRED CONFIG)
+target_link_libraries(recoverdyn_runtime PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+                      SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 target_compile_options(recoverdyn_runtime PRIVATE ${RECOVERDYN_WARNINGS})
 
 include(cmake/RecoverdynAddRobot.cmake OPTIONAL)

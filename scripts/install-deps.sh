@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev                      # runtime linear algebra
   libfmt-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libboost-dev                       # Boost.Odeint integrators
+  libsundials-dev                    # CVODE BDF for the stiff flexible-joint loops (runtime)
   gnuplot-nox                        # figures
   libbenchmark-dev                   # bench/
   liburdfdom-dev                     # URDF import (generator/description/urdf_reader.cpp)

@@ -30,7 +30,7 @@ std::vector<double> sample_times(double t0, double t_end, double period) {
 }
 
 std::size_t integrate_sampled(const OdeRhs& rhs, OdeState& x, const std::vector<double>& times,
-                              const IntegratorSettings& settings, const OdeObserver& observe) {
+                              const IntegratorSettings& settings, const OdeObserver& observe, std::size_t* steps) {
   if (times.empty()) return 0;
   std::size_t evaluations = 0, since_sample = 0;
   auto system = [&](const OdeState& state, OdeState& dxdt, double t) {
@@ -48,24 +48,26 @@ std::size_t integrate_sampled(const OdeRhs& rhs, OdeState& x, const std::vector<
     observe(x, times.front());
     return 0;
   }
+  std::size_t taken = 0;
   switch (settings.method) {
     case IntegratorMethod::dormand_prince_5_4: {
       using Stepper = odeint::runge_kutta_dopri5<OdeState>;
       if (settings.max_step > 0) {
         auto dense = odeint::make_dense_output(settings.abs_tol, settings.rel_tol, settings.max_step, Stepper());
-        odeint::integrate_times(dense, system, x, times.begin(), times.end(), settings.initial_step, observer);
+        taken = odeint::integrate_times(dense, system, x, times.begin(), times.end(), settings.initial_step, observer);
       } else {
         auto dense = odeint::make_dense_output(settings.abs_tol, settings.rel_tol, Stepper());
-        odeint::integrate_times(dense, system, x, times.begin(), times.end(), settings.initial_step, observer);
+        taken = odeint::integrate_times(dense, system, x, times.begin(), times.end(), settings.initial_step, observer);
       }
       break;
     }
     case IntegratorMethod::rk4_fixed: {
       odeint::runge_kutta4<OdeState> stepper;
-      odeint::integrate_times(stepper, system, x, times.begin(), times.end(), settings.fixed_step, observer);
+      taken = odeint::integrate_times(stepper, system, x, times.begin(), times.end(), settings.fixed_step, observer);
       break;
     }
   }
+  if (steps) *steps = taken;
   return evaluations;
 }
 

@@ -40,8 +40,10 @@ std::vector<double> sample_times(double t0, double t_end, double period);
 
 // Integrates x from times.front() to times.back(), calling observe at each time (the state at
 // that exact time). The rhs or the observer may throw to end the run early; x then holds the
-// state odeint reached. Returns the number of right-hand-side evaluations.
+// state odeint reached. Returns the number of right-hand-side evaluations; *steps (when given)
+// receives the number of steps taken.
 std::size_t integrate_sampled(const OdeRhs& rhs, OdeState& x, const std::vector<double>& times,
-                              const IntegratorSettings& settings, const OdeObserver& observe);
+                              const IntegratorSettings& settings, const OdeObserver& observe,
+                              std::size_t* steps = nullptr);
 
 }  // namespace recoverdyn::runtime

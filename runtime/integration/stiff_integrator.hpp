@@ -1,20 +1,35 @@
-// Stiff time integration (issue 6): odeint's rosenbrock4 (Kaps-Rentrop 4(3), L-stable, with its
-// error controller and dense output), for the flexible-joint closed loops of paper 2 whose
-// fast modes reach about -2e5 1/s (zero dynamics under law 45; the motor-side PID damping
-// n^2 Kd / (n^2 I_m) under law 34), where an explicit stepper is limited by stability, not
-// accuracy. The Jacobian df/dx and df/dt are central finite differences of the right-hand side
-// (2 n + 2 evaluations per step, truncation O(h^2) with h = 6e-6 max(|x_k|, 1e-2): relative
-// Jacobian errors ~1e-10, far below what the Rosenbrock error estimate is sensitive to).
+// Stiff time integration (issue 6), for the flexible-joint closed loops of paper 2 whose fast
+// modes reach about -7e4 1/s (zero dynamics under law 45: the rotor on its spring and damper,
+// H_qm theta_m_dd + B theta_m_dot + K theta_m ~ forcing, eq. 25a) or -1.7e5 1/s (the motor PID
+// damping n^2 Kd / (n^2 I_m) under law 34), where an explicit stepper is limited by stability,
+// not accuracy. Two methods:
+//   rosenbrock4  Hairer & Wanner's RODAS 4(3) (L-stable, stiffly accurate) through odeint's
+//                rosenbrock4 stepper, error controller and dense output, with the coefficient
+//                odeint gets wrong corrected (gamma_4, see stiff_integrator.cpp). The Jacobian
+//                df/dx and df/dt are central finite differences of the right-hand side
+//                (2 n + 2 evaluations per step attempt, h = 6e-6 max(|x_k|, 1e-2): the spectra
+//                agree to 6 digits with h = 1e-4 and 1e-7).
+//   cvode_bdf    SUNDIALS CVODE, variable-order BDF (orders 1-5) with modified Newton and the
+//                dense direct linear solver; CVODE's own difference-quotient Jacobian, re-used
+//                over many steps (it is re-evaluated only when the Newton iteration slows down).
+// Both see the same tolerances: per component, |local error| <= abs_tol + rel_tol |x| in the
+// weighted RMS norm.
 #pragma once
 
 #include "runtime/integration/integrator.hpp"
 
 #include <cstddef>
+#include <string>
 
 namespace recoverdyn::runtime {
 
+enum class StiffMethod { rosenbrock4, cvode_bdf };
+
+std::string to_string(StiffMethod method);
+
 struct StiffIntegratorSettings {
-  bool enabled = false;  // the simulator uses rosenbrock4 instead of IntegratorSettings' method
+  bool enabled = false;  // the simulator uses a stiff method instead of IntegratorSettings' method
+  StiffMethod method = StiffMethod::rosenbrock4;
   double abs_tol = 1e-9;
   double rel_tol = 1e-9;
   double max_step = 0;        // 0: unlimited
@@ -23,11 +38,14 @@ struct StiffIntegratorSettings {
 };
 
 struct StiffStatistics {
-  std::size_t rhs_evaluations = 0;       // including those of the finite-difference Jacobians
-  std::size_t jacobian_evaluations = 0;  // one per step attempt (accepted or rejected)
+  std::size_t steps = 0;                 // accepted steps
+  std::size_t rejected_steps = 0;        // error-test (and, CVODE, convergence) failures
+  std::size_t rhs_evaluations = 0;       // all of them, including those of the Jacobians
+  std::size_t jacobian_evaluations = 0;  // rosenbrock4: one per step attempt; CVODE: DQ Jacobians
 };
 
-// As integrate_sampled (observer at every time in `times`, exceptions end the run early).
+// As integrate_sampled (observer at every time in `times`, exceptions end the run early, x holds
+// the state reached).
 StiffStatistics integrate_sampled_stiff(const OdeRhs& rhs, OdeState& x, const std::vector<double>& times,
                                         const StiffIntegratorSettings& settings, const OdeObserver& observe);
 

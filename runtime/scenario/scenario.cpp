@@ -261,11 +261,15 @@ void Reader::read_integrator(const YAML::Node& node) {
     const std::string m = text(node["method"], "integrator.method");
     if (m == "dopri5") st.method = IntegratorMethod::dormand_prince_5_4;
     else if (m == "rk4") st.method = IntegratorMethod::rk4_fixed;
-    else if (m == "rosenbrock4") s_.setup.stiff.enabled = true;
-    else fail(node["method"], "integrator.method", "unknown method '" + m + "' (expected dopri5, rk4 or rosenbrock4)");
+    else if (m == "rosenbrock4" || m == "cvode_bdf") {
+      s_.setup.stiff.enabled = true;
+      s_.setup.stiff.method = m == "rosenbrock4" ? StiffMethod::rosenbrock4 : StiffMethod::cvode_bdf;
+    }
+    else fail(node["method"], "integrator.method", "unknown method '" + m + "' (expected dopri5, rk4, rosenbrock4 or cvode_bdf)");
   }
   if (s_.setup.stiff.enabled) {
-    // Stiff closed loops (paper 2): odeint's rosenbrock4, finite-difference Jacobian.
+    // Stiff closed loops (paper 2): RODAS through odeint's rosenbrock4 (finite-difference
+    // Jacobian) or SUNDIALS CVODE BDF (dense direct solver).
     StiffIntegratorSettings& stiff = s_.setup.stiff;
     if (node["step"].IsDefined()) fail(node["step"], "integrator.step", "a fixed step belongs to method: rk4");
     if (node["abs_tol"].IsDefined()) stiff.abs_tol = positive(node["abs_tol"], "integrator.abs_tol");

@@ -261,10 +261,16 @@ std::vector<double> Simulator::sample(const OdeState& x, double t, double energy
   return row;
 }
 
-SimulationResult Simulator::run(const ProgressCallback& progress) const {
+void Simulator::closed_loop_derivative(const OdeState& x, OdeState& dxdt, double t) const {
+  try {
+    derivative(x, dxdt, t);
+  } catch (const SimulationStop& stop) {
+    throw std::runtime_error(stop.reason);
+  }
+}
+
+OdeState Simulator::initial_state() const {
   const int n = model_.dof();
-  SimulationResult result;
-  result.columns = column_names();
   OdeState x(state_size(), 0.0);
   std::copy(setup_.q0.data(), setup_.q0.data() + n, x.begin());
   std::copy(setup_.qd0.data(), setup_.qd0.data() + n, x.begin() + n);
@@ -280,6 +286,13 @@ SimulationResult Simulator::run(const ProgressCallback& progress) const {
     const Vector z0 = stateful_->initial_state(setup_.q0, setup_.qd0);
     std::copy(z0.data(), z0.data() + controller_states_, x.begin() + static_cast<std::ptrdiff_t>(controller_offset()));
   }
+  return x;
+}
+
+SimulationResult Simulator::run(const ProgressCallback& progress) const {
+  SimulationResult result;
+  result.columns = column_names();
+  OdeState x = initial_state();
   const double energy0 = model_.kinetic_energy(setup_.q0, setup_.qd0) + model_.potential_energy(setup_.q0);
   const std::vector<double> times = sample_times(0.0, setup_.duration, setup_.output_period);
   auto rhs = [&](const OdeState& s, OdeState& d, double t) { derivative(s, d, t); };
@@ -300,9 +313,11 @@ SimulationResult Simulator::run(const ProgressCallback& progress) const {
       StiffStatistics stats = integrate_sampled_stiff(rhs, x, times, setup_.stiff, observe);
       result.rhs_evaluations = stats.rhs_evaluations;
       result.jacobian_evaluations = stats.jacobian_evaluations;
+      result.steps = stats.steps;
+      result.rejected_steps = stats.rejected_steps;
     } else {
       IntegratorSettings settings = setup_.integrator;
-      result.rhs_evaluations = integrate_sampled(rhs, x, times, settings, observe);
+      result.rhs_evaluations = integrate_sampled(rhs, x, times, settings, observe, &result.steps);
     }
   } catch (const SimulationStop& stop) {
     result.completed = false;

@@ -41,7 +41,7 @@ struct SimulationSetup {
   IntegratorSettings integrator;
   // Rate (1/s) at which a quaternion's norm error decays (constraint stabilisation).
   double quaternion_stabilization = 1.0;
-  // Issue 6: rosenbrock4 (stiff) instead of `integrator` when stiff.enabled.
+  // Issue 6: a stiff method (rosenbrock4 or CVODE BDF) instead of `integrator` when stiff.enabled.
   StiffIntegratorSettings stiff;
 };
 
@@ -51,7 +51,9 @@ struct SimulationResult {
   bool completed = true;
   std::string stop_reason;  // why the run ended early (controller singular, H singular, ...)
   std::size_t rhs_evaluations = 0;
-  std::size_t jacobian_evaluations = 0;  // rosenbrock4: step attempts (finite-difference Jacobians)
+  std::size_t jacobian_evaluations = 0;  // rosenbrock4: step attempts (finite-difference Jacobians); CVODE: DQ Jacobians
+  std::size_t steps = 0;                 // accepted integrator steps
+  std::size_t rejected_steps = 0;        // stiff methods: failed step attempts
   double wall_seconds = 0;               // integration wall time (for reports, never asserted)
   // Column index by name; throws std::out_of_range when absent.
   std::size_t column(const std::string& name) const;
@@ -72,6 +74,12 @@ class Simulator {
   // Joint torques actually applied at a state: the controller's, with tau_i = 0 for failed
   // joints. Returns the controller's status.
   ControlResult applied_torque(double t, const Vector& q, const Vector& qd, Vector& tau) const;
+
+  // The closed-loop ODE the run integrates (issue 6 numerics: Jacobian spectra and stiff-solver
+  // diagnostics): its initial state, and its right-hand side (throws std::runtime_error where the
+  // run would stop: controller singular, H singular).
+  OdeState initial_state() const;
+  void closed_loop_derivative(const OdeState& x, OdeState& dxdt, double t) const;
 
  private:
   enum class Attitude { none, planar_angle, quaternion };
