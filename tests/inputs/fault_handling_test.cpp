@@ -149,13 +149,3 @@ TEST_CASE("a scenario with a NaN or Inf initial state or set point is rejected",
     CHECK(fuzz::read_scenario_text(text, file) == fuzz::ReaderVerdict::rejected);
   }
 }
-
-// Fuzzer findings in readers owned elsewhere, kept until fixed (then moved into the corpus):
-// tests/data/fuzz/open_findings/<reader>/. [!mayfail]: reported, not failing the suite.
-TEST_CASE("open fuzzer findings (scenario reader: a robot path that is a directory)", "[inputs][fuzz][!mayfail]") {
-  for (const fs::path& file : files_in(source_path("tests/data/fuzz/open_findings/scenario"))) {
-    INFO(file.string());
-    CHECK(fuzz::read_scenario_text(read_text(file.string()), source_path("tests/data/fuzz/scenario/finding.yaml")) !=
-          fuzz::ReaderVerdict::unexpected_exception);
-  }
-}

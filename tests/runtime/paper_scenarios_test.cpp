@@ -187,7 +187,8 @@ TEST_CASE("eq. (23) with the printed sign is positive feedback for this arm in o
   runtime::RobotModel model(test::free_floating_l2zero_table());
   Vector q(2);
   q << -134.2 * kDeg, 134.4 * kDeg;
-  const auto Hinv = model.mass_matrix(q).inverse();
+  // Not `auto`: the Eigen Inverse expression would reference the destroyed temporary H (ASan).
+  const runtime::Matrix Hinv = model.mass_matrix(q).inverse();
   CHECK(Hinv(1, 0) < 0);
   auto printed = test::run_scenario("pd1991_fig6_stable", test::hand_lookup(), [](runtime::Scenario& s) {
     s.setup.duration = 0.2;
