@@ -1,5 +1,9 @@
-// recoverdyn generate ROBOT.yaml -o DIR [--stats] [--christoffel auto|always|never] [--set ...]:
-// a small C++ library for one robot (see generator/codegen/robot_library.hpp).
+// recoverdyn generate ROBOT.yaml -o DIR [--stats] [--christoffel auto|always|never] [--set ...]
+//   [--kernels all|dynamics] [--timing]:
+// a small C++ library for one robot (see generator/codegen/robot_library.hpp). --kernels dynamics
+// emits mass_matrix and bias only (H and C qd, derived by the recursions from the kinematic
+// model); --timing prints the seconds of reading, derivation, CSE and emission (files written
+// included) to stderr, measured inside the process (no start-up, no re-execution).
 // recoverdyn generate --registry generated/registry.cpp generated/*/ : the runtime's list of
 // every generated robot (one directory per robot, named after it).
 #include "generator/cli/cli_common.hpp"
@@ -27,6 +31,8 @@ struct GenerateCommandOptions {
   std::string output_directory;
   std::string registry;
   std::string christoffel = "auto";
+  std::string kernels = "all";
+  bool timing = false;
   std::string label;
   std::vector<std::string> set;
   bool stats = false;
@@ -97,15 +103,31 @@ int run_generate(const GenerateCommandOptions& o) {
   else if (o.christoffel != "auto")
     throw UsageError("--christoffel: expected auto, always or never");
 
+  if (o.kernels == "dynamics")
+    options.kernels = codegen::GenerateOptions::Kernels::dynamics;
+  else if (o.kernels != "all")
+    throw UsageError("--kernels: expected all or dynamics");
+
   auto start = std::chrono::steady_clock::now();
   RobotDescription robot = read_robot_description(o.inputs[0]);
   apply_overrides(robot, parse_overrides(o.set));
+  if (options.kernels == codegen::GenerateOptions::Kernels::dynamics && !codegen::dynamics_only_applies(robot))
+    throw UsageError(fmt::format("--kernels dynamics: {} is not a rigid chain on a fixed or free-floating base",
+                                 o.inputs[0]));
+  auto read = std::chrono::steady_clock::now();
   std::string label = o.label.empty() ? description_label(o.inputs[0]) : o.label;
   codegen::GeneratedLibrary lib = codegen::generate_robot_library(robot, label, options);
+  auto generated = std::chrono::steady_clock::now();
   std::filesystem::create_directories(o.output_directory);
   for (const auto& file : lib.files)
     write_file_atomically((std::filesystem::path(o.output_directory) / file.name).string(), file.content);
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  auto end = std::chrono::steady_clock::now();
+  auto between = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+  double seconds = between(start, end);
+  if (o.timing)
+    std::cerr << fmt::format("timing: read {:.4f} s, derive {:.4f} s, cse {:.4f} s, emission {:.4f} s, total {:.4f} s\n",
+                             between(start, read), lib.timing.derive, lib.timing.cse,
+                             lib.timing.emission + between(generated, end), seconds);
   if (o.stats) {
     std::cout << fmt::format("{}: {} kernels, {} failure-recovery pairs, generated in {:.2f} s\n", lib.robot,
                              lib.kernels.size(), lib.failure_pairs, seconds);
@@ -132,6 +154,10 @@ void register_generate(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--label", options->label, "how the generated files name the description");
   cmd->add_option("--set", options->set, "override design-parameter defaults: name=value[,name=value]");
   cmd->add_flag("--stats", options->stats, "print the operation count of every kernel");
+  cmd->add_option("--kernels", options->kernels,
+                  "all (default), or dynamics: mass_matrix and bias only (H, C qd; rigid fixed/free-floating chains)");
+  cmd->add_flag("--timing", options->timing,
+                "print read / derive / CSE / emission seconds to stderr (in-process, no start-up)");
   cmd->callback([&run, options] { run = [options] { return run_generate(*options); }; });
 }
 

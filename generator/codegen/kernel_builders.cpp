@@ -207,6 +207,24 @@ class Builder {
   KernelSpec reduced_kernel(const std::string& name, const std::string& doc, std::vector<KernelArgument> args,
                             const std::vector<ex>& base_twist, const std::string& inertia_array,
                             const std::string& force_array, bool with_accelerations);
+  KernelSpec reduced_mass_matrix_kernel(const std::vector<ex>& base_twist);
+  KernelSpec reduced_bias_kernel(const std::vector<ex>& base_twist);
+  KernelSpec recursive_mass_matrix_kernel();
+  KernelSpec recursive_bias_kernel();
+  std::vector<ex> base_twist_symbols(int base_dim, std::vector<ProgramInput>* inputs = nullptr) const {
+    std::vector<ex> nu;
+    for (int r = 0; r < base_dim; ++r) {
+      symbol s(fmt::format("nu_b{}", r));
+      if (inputs) inputs->push_back({s, fmt::format("nu[{}]", r), true});
+      nu.push_back(s);
+    }
+    return nu;
+  }
+
+ public:
+  RobotKernels build_dynamics_only();
+
+ private:
   std::vector<ex> generic_bias() const;
   void build_generic_dynamics();
   void build_drive_inverse_dynamics(const std::vector<ex>& base_acceleration,
@@ -283,29 +301,82 @@ KernelSpec Builder::reduced_kernel(const std::string& name, const std::string& d
 
 const char* kH = "joint-space inertia H(q), symmetric";
 
+KernelSpec Builder::recursive_mass_matrix_kernel() {
+  SpatialRecursions crba(d_.kinematics);
+  std::vector<ProgramOutput> outs;
+  symmetric_outputs(outs, crba.inertia(), "H");
+  return tape_kernel("mass_matrix",
+                     "Inertia matrix H(q) of H qdd + C qd (+ g) = tau (paper 1 eq. 1). Composite rigid body algorithm.",
+                     {in("q", n_, 1, "coordinates"), out("H", n_, n_, kH), parameters()}, false, outs, "void", "",
+                     crba.bindings());
+}
+
+KernelSpec Builder::recursive_bias_kernel() {
+  SpatialRecursions rnea(d_.kinematics);
+  std::vector<ProgramOutput> outs;
+  vector_outputs(outs, rnea.newton_euler(rate_symbols(), zeros()), "b");
+  return tape_kernel(
+      "bias", "Velocity-product vector b = C(q, qd) qd (paper 1 eq. 1). Recursive Newton-Euler with zero accelerations.",
+      {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("b", n_, 1, "C(q, qd) qd"), parameters()}, true,
+      outs, "void", "", rnea.bindings());
+}
+
+KernelSpec Builder::reduced_mass_matrix_kernel(const std::vector<ex>& base_twist) {
+  return reduced_kernel(
+      "mass_matrix",
+      "Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum, paper 1 "
+      "eqs. A2-A4): composite rigid body algorithm, H_bb = the root composite, eliminated in closed form through "
+      "the system CM (H*_ij = h_ij - f_i . f_j / M - n~_i^T I_cm^-1 n~_j).",
+      {in("q", n_, 1, "coordinates"), out("H", n_, n_, kH), parameters()}, base_twist, "H", "", false);
+}
+
+const char* kReduction =
+    " Closed-form base elimination through the system CM: nu_b = -H_bb^-1 H_bq qd (zero momentum), one "
+    "Newton-Euler pass at nu_b, the base acceleration a_b = -H_bb^-1 w_0 that cancels the base wrench w_0, "
+    "tau = tau_q + H_bq^T a_b.";
+
+KernelSpec Builder::reduced_bias_kernel(const std::vector<ex>& base_twist) {
+  return reduced_kernel(
+      "bias", "Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum)." + std::string(kReduction),
+      {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("b", n_, 1, "C*(q, qd) qd"), parameters()},
+      base_twist, "", "b", false);
+}
+
+RobotKernels Builder::build_dynamics_only() {
+  result_.free_floating = d_.robot->base.mode == BaseMode::free_floating;
+  fast_ = true;
+  result_.notes.push_back("Generated with --kernels dynamics: mass_matrix and bias only.");
+  if (!result_.free_floating) {
+    result_.kernels.push_back(recursive_mass_matrix_kernel());
+    result_.kernels.push_back(recursive_bias_kernel());
+    return result_;
+  }
+  result_.base_dim = d_.kinematics.geometry == Geometry::planar ? 3 : 6;
+  result_.support_sources.push_back(base_definite_source());
+  const std::vector<ex> base_twist = base_twist_symbols(result_.base_dim);
+  result_.kernels.push_back(reduced_mass_matrix_kernel(base_twist));
+  result_.kernels.push_back(reduced_bias_kernel(base_twist));
+  return result_;
+}
+
 void Builder::build_generic_dynamics() {
   std::vector<ProgramOutput> outs;
-  const std::string method = fast_ ? " Composite rigid body algorithm." : "";
-  {
-    SpatialRecursions crba(d_.kinematics);
-    symmetric_outputs(outs, fast_ ? crba.inertia() : d_.inertia, "H");
-    result_.kernels.push_back(tape_kernel(
-        "mass_matrix", "Inertia matrix H(q) of H qdd + C qd (+ g) = tau (paper 1 eq. 1)." + method,
-        {in("q", n_, 1, "coordinates"), out("H", n_, n_, kH), parameters()}, false, outs, "void", "",
-        fast_ ? crba.bindings() : Bindings{}));
-  }
   std::vector<ex> bias;
-  {
-    SpatialRecursions rnea(d_.kinematics);
-    bias = fast_ ? rnea.newton_euler(rate_symbols(), zeros()) : generic_bias();
+  if (fast_) {
+    result_.kernels.push_back(recursive_mass_matrix_kernel());
+    result_.kernels.push_back(recursive_bias_kernel());
+  } else {
+    symmetric_outputs(outs, d_.inertia, "H");
+    result_.kernels.push_back(tape_kernel("mass_matrix", "Inertia matrix H(q) of H qdd + C qd (+ g) = tau (paper 1 eq. 1).",
+                                          {in("q", n_, 1, "coordinates"), out("H", n_, n_, kH), parameters()}, false,
+                                          outs));
+    bias = generic_bias();
     outs.clear();
     vector_outputs(outs, bias, "b");
     result_.kernels.push_back(tape_kernel(
-        "bias",
-        "Velocity-product vector b = C(q, qd) qd (paper 1 eq. 1)." +
-            std::string(fast_ ? " Recursive Newton-Euler with zero accelerations." : ""),
+        "bias", "Velocity-product vector b = C(q, qd) qd (paper 1 eq. 1).",
         {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("b", n_, 1, "C(q, qd) qd"), parameters()}, true,
-        outs, "void", "", fast_ ? rnea.bindings() : Bindings{}));
+        outs));
   }
 
   if (fast_) {
@@ -452,12 +523,7 @@ void Builder::build_free_floating_dynamics() {
   const OperationCount full_count = result_.kernels.back().count;
 
   if (fast_) {
-    result_.kernels.push_back(reduced_kernel(
-        "mass_matrix",
-        "Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum, paper 1 "
-        "eqs. A2-A4): composite rigid body algorithm, H_bb = the root composite, eliminated in closed form through "
-        "the system CM (H*_ij = h_ij - f_i . f_j / M - n~_i^T I_cm^-1 n~_j).",
-        {in("q", n_, 1, "coordinates"), out("H", n_, n_, kH), parameters()}, base_twist, "H", "", false));
+    result_.kernels.push_back(reduced_mass_matrix_kernel(base_twist));
   } else {
     KernelSpec k;
     k.name = "mass_matrix";
@@ -471,10 +537,7 @@ void Builder::build_free_floating_dynamics() {
   }
 
   if (fast_) {
-    const std::string reduction =
-        " Closed-form base elimination through the system CM: nu_b = -H_bb^-1 H_bq qd (zero momentum), one "
-        "Newton-Euler pass at nu_b, the base acceleration a_b = -H_bb^-1 w_0 that cancels the base wrench w_0, "
-        "tau = tau_q + H_bq^T a_b.";
+    const std::string reduction = kReduction;
     result_.helpers.push_back(reduced_kernel(
         "inertia_and_bias", "H* and b* = C* qd from one program (shared subexpressions)." + reduction,
         {in("q", n_, 1, ""), in("qd", n_, 1, ""), out("H", n_, n_, ""), out("b", n_, 1, ""), parameters()}, base_twist,
@@ -487,10 +550,7 @@ void Builder::build_free_floating_dynamics() {
           base_twist, "", "tau", true));
       result_.helpers.back().is_public = false;
     }
-    result_.kernels.push_back(reduced_kernel(
-        "bias", "Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum)." + reduction,
-        {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("b", n_, 1, "C*(q, qd) qd"), parameters()},
-        base_twist, "", "b", false));
+    result_.kernels.push_back(reduced_bias_kernel(base_twist));
   } else {
     // Lagrangian path (no spatial recursions): the full inertia and bias, eliminated numerically.
     std::vector<ex> c(full);
@@ -1033,7 +1093,25 @@ RobotKernels Builder::build() {
 }  // namespace
 
 RobotKernels build_kernels(const SymbolicDynamics& dynamics, const GenerateOptions& options) {
+  if (options.kernels == GenerateOptions::Kernels::dynamics) {
+    if (!dynamics_only_applies(*dynamics.robot))
+      throw std::invalid_argument("--kernels dynamics: needs a rigid serial chain on a fixed or free-floating base");
+    return Builder(dynamics, options).build_dynamics_only();
+  }
   return Builder(dynamics, options).build();
+}
+
+bool dynamics_only_applies(const RobotDescription& robot) {
+  return (robot.base.mode == BaseMode::fixed || robot.base.mode == BaseMode::free_floating) && !robot.flexible();
+}
+
+SymbolicDynamics kinematic_dynamics(const RobotDescription& robot) {
+  SymbolicDynamics d;
+  d.robot = &robot;
+  d.kinematics = build_kinematics(robot);
+  d.coordinates = d.kinematics.coordinates();
+  d.end_effector = d.kinematics.end_effector;
+  return d;
 }
 
 std::vector<FailurePair> coupled_pairs(const SymbolicDynamics& d, int points) {

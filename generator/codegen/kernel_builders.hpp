@@ -25,6 +25,12 @@ namespace recoverdyn::codegen {
 struct GenerateOptions {
   enum class Christoffel { automatic, always, never };
   Christoffel christoffel = Christoffel::automatic;  // automatic: dof <= 4
+  // all: every kernel below. dynamics: mass_matrix and bias only (H and C qd, the quantities a
+  // symbolic derivation such as SymPy's is compared on), derived by the recursions from the
+  // kinematic model alone (no Lagrangian model, no exact analysis); rigid fixed or free-floating
+  // chains only (dynamics_only_applies).
+  enum class Kernels { all, dynamics };
+  Kernels kernels = Kernels::all;
   double default_singular_threshold = 1e-9;          // |h_ij| below it: Status::singular
 };
 
@@ -47,6 +53,12 @@ struct RobotKernels {
 };
 
 RobotKernels build_kernels(const SymbolicDynamics& dynamics, const GenerateOptions& options);
+
+// Can Kernels::dynamics describe this robot? (Rigid serial chain, fixed or free-floating base.)
+bool dynamics_only_applies(const RobotDescription& robot);
+// The part of SymbolicDynamics that Kernels::dynamics reads: the robot, its kinematic model and
+// coordinates (no Lagrangian inertia, bias or reductions).
+SymbolicDynamics kinematic_dynamics(const RobotDescription& robot);
 
 // Pairs (i, j), i != j, whose inertia coupling h_ij (paper 1: the failed joint i can be driven
 // through joint j only if h_ij != 0) is not identically zero, decided exactly: h_ij evaluated

@@ -42,6 +42,24 @@ void ldlt_solve(const double* LD, double* x) {
 )";
 }
 
+std::string base_definite_source() {
+  return R"(// H_bb positive definite numerically, from the closed-form elimination's by-products (see
+// SpatialRecursions::reduced_dynamics): the system mass M and the pivots D_k of the L D L^T of the
+// rotational inertia about the system CM are positive relative to the largest diagonal entry of
+// H_bb. d = (M, A_xx, A_yy, A_zz, D_0, D_1, D_2) (spatial) or (M, A_zz, I_cm,zz) (planar); NaN fails.
+[[maybe_unused]] bool base_definite(const double* d) {
+  if constexpr (base_dim == 6) {
+    double scale = d[0];
+    for (int r = 1; r < 4; ++r) scale = d[r] > scale ? d[r] : scale;
+    return d[0] > 1e-14 * scale && d[4] > 1e-14 * scale && d[5] > 1e-14 * scale && d[6] > 1e-14 * scale;
+  } else {
+    const double scale = d[1] > d[0] ? d[1] : d[0];
+    return d[0] > 1e-14 * scale && d[2] > 1e-14 * scale;
+  }
+}
+)";
+}
+
 std::string free_floating_source() {
   return R"(// Momentum elimination of the free-floating base (paper 1 eqs. A2-A4, zero momentum): the base
 // twist is nu_b = -H_bb^-1 H_bq qd and the joint-space inertia is the Schur complement
@@ -123,22 +141,7 @@ bool eliminate_base(const double* Hf, double* X, double* H_reduced) {
   return true;
 }
 
-// H_bb positive definite numerically, from the closed-form elimination's by-products (see
-// SpatialRecursions::reduced_dynamics): the system mass M and the pivots D_k of the L D L^T of the
-// rotational inertia about the system CM are positive relative to the largest diagonal entry of
-// H_bb. d = (M, A_xx, A_yy, A_zz, D_0, D_1, D_2) (spatial) or (M, A_zz, I_cm,zz) (planar); NaN fails.
-[[maybe_unused]] bool base_definite(const double* d) {
-  if constexpr (base_dim == 6) {
-    double scale = d[0];
-    for (int r = 1; r < 4; ++r) scale = d[r] > scale ? d[r] : scale;
-    return d[0] > 1e-14 * scale && d[4] > 1e-14 * scale && d[5] > 1e-14 * scale && d[6] > 1e-14 * scale;
-  } else {
-    const double scale = d[1] > d[0] ? d[1] : d[0];
-    return d[0] > 1e-14 * scale && d[2] > 1e-14 * scale;
-  }
-}
-
-// The same closed-form inverse of H_bb for repeated solves H_bb x = (f, n).
+)" + base_definite_source() + "\n" + R"(// The same closed-form inverse of H_bb for repeated solves H_bb x = (f, n).
 struct BaseInverse {
   double inverse_mass = 0.0;
   double c[3] = {0.0, 0.0, 0.0};                   // system CM, base frame

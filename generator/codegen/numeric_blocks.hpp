@@ -15,7 +15,8 @@ namespace recoverdyn::codegen {
 // Source text. Requires `dof` (and, for the free-floating blocks, `base_dim` and `full_dim`)
 // as constexpr ints and `Status` in scope.
 std::string ldlt_source();
-std::string free_floating_source();        // eliminate_base, reduced_inertia_derivative
+std::string free_floating_source();        // eliminate_base, reduced_inertia_derivative, base_definite
+std::string base_definite_source();        // base_definite alone
 std::string christoffel_source();           // christoffel_from_derivatives
 std::string failure_recovery_source();      // reduce_failed_joint, failure_recovery_law
 

@@ -1,10 +1,12 @@
 #include "generator/codegen/robot_library.hpp"
 
 #include "generator/codegen/cpp_writer.hpp"
+#include "generator/codegen/straight_line_program.hpp"
 #include "generator/dynamics/symbolic_dynamics.hpp"
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <sstream>
 
 namespace recoverdyn::codegen {
@@ -176,8 +178,16 @@ std::string kernel_table_file(const RobotDescription& robot, const RobotKernels&
 
 GeneratedLibrary generate_robot_library(const RobotDescription& robot, const std::string& source_label,
                                         const GenerateOptions& options) {
-  SymbolicDynamics d = derive_dynamics(robot);
+  using clock = std::chrono::steady_clock;
+  auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  const ProgramTiming before = program_timing();
+  const clock::time_point start = clock::now();
+  // Kernels::dynamics reads only the kinematic model (the recursions derive H and C qd).
+  SymbolicDynamics d = options.kernels == GenerateOptions::Kernels::dynamics && dynamics_only_applies(robot)
+                           ? kinematic_dynamics(robot)
+                           : derive_dynamics(robot);
   RobotKernels k = build_kernels(d, options);
+  const clock::time_point built = clock::now();
   GeneratedLibrary lib;
   lib.robot = identifier(robot.name);
   const std::string& ns = lib.robot;
@@ -187,6 +197,11 @@ GeneratedLibrary generate_robot_library(const RobotDescription& robot, const std
   lib.files.push_back({ns + "_kernel_table.cpp", kernel_table_file(robot, k, ns, source_label)});
   for (const auto& kernel : k.kernels) lib.kernels.push_back({kernel.name, kernel.count});
   lib.failure_pairs = k.failure_pairs.size();
+  const ProgramTiming& after = program_timing();
+  const double cse = after.cse_seconds - before.cse_seconds, emit = after.emit_seconds - before.emit_seconds;
+  lib.timing.cse = cse;
+  lib.timing.derive = seconds(start, built) - cse - emit;
+  lib.timing.emission = emit + seconds(built, clock::now());
   return lib;
 }
 

@@ -30,6 +30,12 @@ struct GeneratedLibrary {
   std::vector<GeneratedFile> files;
   std::vector<KernelStatistics> kernels;  // public kernels in header order
   std::size_t failure_pairs = 0;
+  // Wall seconds of generate_robot_library: the symbolic model and the kernels' recursions
+  // (derive), the programs' construction (CSE, see ProgramTiming) and the text of the files
+  // (emission).
+  struct Timing {
+    double derive = 0, cse = 0, emission = 0;
+  } timing;
 };
 
 // `source_label`: how the header names the description (e.g. "robots/x.yaml"); keep it free of

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <cmath>
 #include <functional>
@@ -38,10 +39,31 @@ StraightLineProgram::Ref StraightLineProgram::make_product(double coefficient, s
   return r;
 }
 
+namespace {
+// Adds the lifetime of the object to a seconds counter.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& seconds) : seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() { seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& seconds_;
+  std::chrono::steady_clock::time_point start_;
+};
+}  // namespace
+
+ProgramTiming& program_timing() {
+  static ProgramTiming timing;
+  return timing;
+}
+
 StraightLineProgram::StraightLineProgram(const std::vector<ProgramInput>& inputs,
                                          const std::vector<ProgramOutput>& outputs,
                                          const std::string& temporary_prefix,
                                          const std::vector<std::pair<symbol, ex>>& bindings) {
+  ScopedTimer timer(program_timing().cse_seconds);
   std::vector<symbol> symbols;
   for (const auto& in : inputs) symbols.push_back(in.symbol);
   for (const auto& b : bindings) symbols.push_back(b.first);
@@ -504,6 +526,7 @@ std::string StraightLineProgram::node_expression(const Node& n, OperationCount& 
 }
 
 std::string StraightLineProgram::emit(int phase, const std::string& indent) const {
+  ScopedTimer timer(program_timing().emit_seconds);
   std::string out;
   for (const std::string& st : statement_text_[phase]) out += indent + st + "\n";
   for (const auto& [ref, output] : canonical_outputs_) {

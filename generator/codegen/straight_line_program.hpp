@@ -33,6 +33,13 @@
 
 namespace recoverdyn::codegen {
 
+// Wall time this process has spent constructing programs (expression tape, rewriting, canonical
+// form and statement text: the CSE) and emitting them, for `recoverdyn generate --timing`.
+struct ProgramTiming {
+  double cse_seconds = 0, emit_seconds = 0;
+};
+ProgramTiming& program_timing();
+
 struct ProgramInput {
   GiNaC::symbol symbol;
   std::string expression;  // C++ expression that holds its value: "c_q1", "qd[0]", "p.m1"
