@@ -3,7 +3,8 @@
 # (quintic, zero end velocities and accelerations) by the motor-side PID (34) with the paper's gains
 # (40). theta0(0) = 0; the final attitude follows from angular-momentum conservation. The motor angles
 # start undeflected (theta_m = q). The closed loop is stiff (the motor PID's damping on the reflected
-# rotor inertia n^2 I_m = 0.05 kg m^2 puts a pole near -n^2 Kd / (n^2 I_m) ~ -1.7e5 1/s): rosenbrock4.
+# rotor inertia n^2 I_m = 0.05 kg m^2 puts a pole near -n^2 Kd / (n^2 I_m) ~ -1.7e5 1/s): CVODE BDF
+# (341 steps for 100 s; dopri5 needs 5.1 million, bench/README.md "Stiff integration").
 scenario: np2015_ex1_pid
 description: Paper 2 Example 1 (Figs. 6-8) - motor PID (34), gains (40), free-floating spacecraft
 robot: ../np2015_flexible_planar.yaml
@@ -20,6 +21,6 @@ initial:
 duration: 150
 output_period: 0.01
 integrator:
-  method: rosenbrock4
+  method: cvode_bdf
   abs_tol: 1e-9
   rel_tol: 1e-9

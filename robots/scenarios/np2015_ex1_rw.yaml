@@ -19,6 +19,6 @@ initial:
 duration: 150
 output_period: 0.01
 integrator:
-  method: rosenbrock4
+  method: cvode_bdf
   abs_tol: 1e-9
   rel_tol: 1e-9

@@ -10,7 +10,7 @@
 # singularities (|sin| between the rows of the generalized Jacobian >= 0.57; starting at the lowest
 # point with q2 > 0 meets one at t = 19.5 s). The initial link angles below are only the guess from
 # which the end effector is put on the start point (start_on_path). Zero dynamics down to about
-# -2e5 1/s: rosenbrock4.
+# -7e4 1/s: CVODE BDF (821 steps for 120 s; dopri5 needs 2.5 million, bench/README.md).
 scenario: np2015_ex2_circle
 description: Paper 2 Example 2 (Figs. 12-16) - feedback linearization (45), gains (50), end-effector circle
 robot: ../np2015_flexible_planar.yaml
@@ -34,6 +34,6 @@ initial:
 duration: 120
 output_period: 0.02
 integrator:
-  method: rosenbrock4
+  method: cvode_bdf
   abs_tol: 1e-7
   rel_tol: 1e-7

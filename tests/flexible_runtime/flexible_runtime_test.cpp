@@ -10,8 +10,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
+#include <complex>
+#include <memory>
+#include <iostream>
 #include <random>
+#include <tuple>
 
 using namespace recoverdyn;
 using namespace recoverdyn::runtime;
@@ -187,4 +193,123 @@ TEST_CASE("Example 2: the end effector tracks the circle, internal dynamics boun
   WARN("max |D2 theta0_dot| / max |theta0_dot| (dt = " << ex2.setup.output_period << " s): Example 2 (45) " << rough_fl
                                                        << ", Example 1 (PID) " << rough_pid);
   CHECK(rough_fl < 1e-3);
+}
+
+namespace {
+
+// Joint-resonance frequencies of the flexible arm from the model: the links on their torsion
+// springs with the rotors held (under the motor PID (34) the rotor side is damped at
+// n^2 Kd / (n^2 I_m) ~ 1.7e5 1/s, so at link frequencies it is a clamp), i.e. the generalized
+// eigenvalues omega^2 of K_qq phi = omega^2 H_qq phi with H_qq the link block of the
+// free-floating H* (eq. 23) and K_qq the link block of the spring stiffness d(dV_el/dTheta)/dTheta
+// (eq. 16a; V_el is quadratic, so the stiffness is exact from unit probes).
+Eigen::VectorXd joint_resonances(const RobotModel& model, const Vector& q) {
+  const int n = model.dof(), links = model.motor_count(), first = model.first_link_coordinate();
+  Matrix K(n, n);
+  const Vector f0 = model.spring_force(Vector::Zero(n));
+  for (int j = 0; j < n; ++j) K.col(j) = model.spring_force(Vector::Unit(n, j)) - f0;
+  const Matrix Kqq = K.block(first, first, links, links), Hqq = model.mass_matrix(q).block(first, first, links, links);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> modes(Kqq, Hqq);
+  return modes.eigenvalues().cwiseSqrt();
+}
+
+// Amplitude of the component of sin/cos(omega t) in a sampled signal after removing a cubic trend
+// (the 100 s manoeuvre itself), Hann-windowed: a single-bin DFT (Goertzel) at omega.
+double tone_amplitude(const std::vector<double>& t, const std::vector<double>& x, double omega, int degree) {
+  const Eigen::Index m = static_cast<Eigen::Index>(t.size());
+  const double t0 = t.front(), span = t.back() - t.front();
+  Eigen::MatrixXd basis(m, degree + 1);
+  Eigen::VectorXd y(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double u = 2 * (t[static_cast<std::size_t>(i)] - t0) / span - 1;
+    basis(i, 0) = 1;  // Chebyshev polynomials T_k(u): a well-conditioned trend basis
+    if (degree > 0) basis(i, 1) = u;
+    for (int k = 2; k <= degree; ++k) basis(i, k) = 2 * u * basis(i, k - 1) - basis(i, k - 2);
+    y[i] = x[static_cast<std::size_t>(i)];
+  }
+  const Eigen::VectorXd residual = y - basis * basis.colPivHouseholderQr().solve(y);
+  std::complex<double> sum = 0;
+  double weights = 0;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double ti = t[static_cast<std::size_t>(i)];
+    const double w = 0.5 * (1 - std::cos(2 * M_PI * (ti - t0) / span));
+    sum += w * residual[i] * std::polar(1.0, -omega * ti);
+    weights += w;
+  }
+  return 2 * std::abs(sum) / weights;
+}
+
+}  // namespace
+
+TEST_CASE("spacecraft attitude rate: Example 1 (PID 34) rings at the joint resonance, Example 2 (45) does not",
+          "[flexible][simulation][resonance]") {
+  // Issue 6 Tests: "the spacecraft attitude rate shows no oscillation at the joint resonance
+  // (compare with Example 1)". Both runs over the whole 100 s manoeuvre (11 and more periods of the
+  // joint modes) with the scenarios' stiff integrators.
+  auto run_scenario = [](const std::string& name, double duration) {
+    Scenario s = testing::load_flexible_scenario(name);
+    s.setup.duration = duration;
+    // Tighter than the scenarios' 1e-7 / 1e-9: Example 2's flexible-joint part of theta0_dot is
+    // ~1e-7 of the peak rate, which the integrator error must not mask.
+    s.setup.stiff.abs_tol = s.setup.stiff.rel_tol = 1e-10;
+    auto model = std::make_unique<RobotModel>(*s.kernels);
+    auto law = make_controller(s, *model);
+    SimulationResult r = Simulator(*model, *law, s.setup).run();
+    return std::make_tuple(std::move(r), std::move(model), s.setup.q0);
+  };
+  const double window = std::getenv("RESONANCE_T") ? std::atof(std::getenv("RESONANCE_T")) : 100;
+  auto [pid, pid_model, pid_q0] = run_scenario("np2015_ex1_pid", window);
+  auto [fl, fl_model, fl_q0] = run_scenario("np2015_ex2_circle", window);
+  REQUIRE(pid.completed);
+  REQUIRE(fl.completed);
+  // What the flexible joints add to the attitude rate: theta0_dot minus the rate the rigid arm
+  // would give the spacecraft moving exactly along the reference q_d(t) (momentum map, eq. 48,
+  // with theta_m = q; q_d from the runs' q*_des columns, its rate by central differences of the
+  // samples). Its tone at each run's joint resonances, after a degree-8 trend (the tracking lag of
+  // the PID is slow), relative to the peak attitude rate.
+  auto measure = [](const SimulationResult& r, const RobotModel& model, const Vector& q0) {
+    const Eigen::VectorXd omega = joint_resonances(model, q0);
+    const auto t = r.series("t"), w = r.series("theta0_dot"), q1 = r.series("q1_des"), q2 = r.series("q2_des");
+    std::vector<double> times, added;
+    double peak = 0;
+    for (double v : w) peak = std::max(peak, std::abs(v));
+    for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+      const double dt = t[i + 1] - t[i - 1];
+      Vector q(4), qd(4);
+      q << q1[i], q2[i], q1[i], q2[i];
+      qd << (q1[i + 1] - q1[i - 1]) / dt, (q2[i + 1] - q2[i - 1]) / dt, 0, 0;
+      qd.tail(2) = qd.head(2);
+      times.push_back(t[i]);
+      added.push_back(w[i] - model.base_velocity(q, qd).angular[0]);
+    }
+    double ringing = 0;
+    for (Eigen::Index k = 0; k < omega.size(); ++k) ringing = std::max(ringing, tone_amplitude(times, added, omega[k], 8));
+    // Prominence of the upper joint mode: its tone over the larger of the tones at 0.75 and 1.4
+    // times its frequency (a resonance stands out of the smooth spectrum of the manoeuvre).
+    const double top = omega.maxCoeff();
+    const double prominence = tone_amplitude(times, added, top, 8) /
+                              std::max(tone_amplitude(times, added, 0.75 * top, 8), tone_amplitude(times, added, 1.4 * top, 8));
+    if (std::getenv("RESONANCE_SCAN"))
+      for (double om : {0.2, 0.4, 0.55, 0.676, 0.8, 1.0, 1.2, 1.4, 1.58, 1.8, 2.2, 3.0})
+        std::cout << "omega " << om << " " << tone_amplitude(times, added, om, 8) / peak << "\n";
+    return std::make_tuple(ringing / peak, prominence, omega);
+  };
+  const auto [ring_pid, prominence_pid, omega_pid] = measure(pid, *pid_model, pid_q0);
+  const auto [ring_fl, prominence_fl, omega_fl] = measure(fl, *fl_model, fl_q0);
+  WARN("joint resonances (rad/s): Example 1 start " << omega_pid.transpose() << ", Example 2 start " << omega_fl.transpose()
+                                                   << "; flexible-joint part of theta0_dot at them / peak |theta0_dot|: "
+                                                   << "Example 1 (PID) " << ring_pid << ", Example 2 (45) " << ring_fl
+                                                   << "; prominence of the upper mode: Example 1 " << prominence_pid
+                                                   << ", Example 2 " << prominence_fl);
+  // The link modes are in the range the paper calls "normal to space systems" (Sec. 3, ~1 Hz and below).
+  CHECK(omega_pid.minCoeff() > 0.05);
+  CHECK(omega_pid.maxCoeff() < 10);
+  // Example 1: the flexible joints add a resonance to the attitude rate, a peak at the upper
+  // joint mode (weak in this model: ~1e-6 of the peak rate; the smooth quintic barely excites
+  // the modes, which the motor PID damps at zeta ~ 0.1-0.3; measured prominence ~1.6).
+  CHECK(prominence_pid > 1.3);
+  // Example 2: law (45) makes q follow q_d exactly (46a), so the arm adds nothing at the joint
+  // resonances but the rotor momentum (~1e-7): a clear factor below Example 1.
+  CHECK(ring_fl < 0.02 * ring_pid);
+  CHECK(prominence_fl < prominence_pid);
 }
