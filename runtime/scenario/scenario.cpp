@@ -49,10 +49,17 @@ class Reader {
   [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& why) const {
     throw ScenarioError(file_, line_of(node), field, why);
   }
+  // A mapping key as text. YAML allows complex keys ("? [a, b]: 1", "? {k: v}"), on which
+  // as<std::string>() throws YAML::BadConversion, an internal error (fuzz finding,
+  // tests/data/fuzz/scenario/complex_mapping_key.yaml).
+  std::string key_name(const YAML::Node& key, const std::string& where) const {
+    if (!key.IsScalar()) fail(key, where, "expected a plain name as the key, not a sequence, mapping or null");
+    return key.Scalar();
+  }
   void check_keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) const {
     if (!map.IsMap()) fail(map, where, "expected a mapping (key: value pairs)");
     for (const auto& kv : map) {
-      std::string key = kv.first.as<std::string>();
+      std::string key = key_name(kv.first, where);
       if (!allowed.count(key)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -213,7 +220,7 @@ void Reader::read_initial(const YAML::Node& node) {
   const bool spatial_free = model_->free_floating() && !model_->planar();
   bool attitude_given = false;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_name(kv.first, "initial");
     const std::string field = "initial." + key;
     const std::string base_name = strip(key, "_deg");
     if (planar_free && base_name == "theta0") {
@@ -355,7 +362,7 @@ void Reader::read_reference(const YAML::Node& node) {
     const std::string gfield = where + (degrees ? ".goal_deg" : ".goal");
     if (!goal.IsMap()) fail(goal, gfield, "expected a mapping {q1: ..., q2: ...} over the link coordinates");
     for (const auto& kv : goal) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = key_name(kv.first, gfield);
       const int i = coordinate(kv.first, gfield + "." + name, name);
       if (i < first || i >= first + n) fail(kv.first, gfield + "." + name, "'" + name + "' is not a link coordinate");
       r.quintic.goal[i - first] = number(kv.second, gfield + "." + name) * (degrees ? kDegree : 1.0);
@@ -383,7 +390,9 @@ void Reader::read_reference(const YAML::Node& node) {
       r.singular_threshold = positive(node["singular_threshold"], where + ".singular_threshold");
     r.theta0 = s_.setup.base_angle0;
     bool on_path = true;
-    if (node["start_on_path"].IsDefined()) on_path = node["start_on_path"].as<bool>();
+    // YAML::convert, not as<bool>(), which throws YAML::BadConversion (an internal error) on "maybe".
+    if (node["start_on_path"].IsDefined() && !YAML::convert<bool>::decode(node["start_on_path"], on_path))
+      fail(node["start_on_path"], where + ".start_on_path", "expected true or false");
     if (on_path) {
       // The initial link angles are a guess: Newton puts the end effector on the circle's start.
       FreeFloatingPathReference path(*model_, r.circle, r.theta0, r.path_gain, r.singular_threshold);
@@ -505,7 +514,7 @@ void Reader::read_recovery(const YAML::Node& node) {
     if (!v.IsMap()) fail(v, field, "expected a number or a mapping {coordinate: gain} over z (all coordinates but the sacrificed one)");
     std::set<int> seen;
     for (const auto& kv : v) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = key_name(kv.first, field);
       int i = coordinate(kv.first, field + "." + name, name);
       auto it = std::find(z.begin(), z.end(), i);
       if (it == z.end()) fail(kv.first, field + "." + name, "'" + name + "' is the sacrificed joint, not in z");
@@ -524,7 +533,7 @@ void Reader::read_recovery(const YAML::Node& node) {
   if (YAML::Node sp = node["set_points"]; sp.IsDefined()) {
     if (!sp.IsMap()) fail(sp, "controller.set_points", "expected a mapping such as {q1_deg: 60}");
     for (const auto& kv : sp) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = key_name(kv.first, "controller.set_points");
       const std::string name = strip(key, "_deg"), field = "controller.set_points." + key;
       int i = coordinate(kv.first, field, name);
       auto it = std::find(z.begin(), z.end(), i);
