@@ -50,17 +50,21 @@ def kernels(path):
 
 
 def generator(path):
-    print("| robot | recoverdyn s | recoverdyn peak MiB | SymPy s | SymPy peak MiB | SymPy / recoverdyn |")
-    print("|---|---:|---:|---:|---:|---:|")
+    # Lines: name, recoverdyn --kernels dynamics (in-process s, process wall s, peak KiB), full
+    # library (wall s, peak KiB), SymPy (s or ">cap", peak KiB).
+    print("| robot | recoverdyn H + C qd s (in-process) | process wall s | peak MiB | full library s | "
+          "SymPy s | SymPy peak MiB | SymPy / recoverdyn |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for line in open(path):
-        name, rd_s, rd_kb, sp_s, sp_kb = line.split()
-        rd = float(rd_s)
+        name, dyn_s, dyn_wall, dyn_kb, rd_s, rd_kb, sp_s, sp_kb = line.split()
+        rd = float(dyn_s)
         mib = lambda kb: f"{int(kb) / 1024:.0f}" if kb.isdigit() else "-"
         if sp_s.startswith(">"):
-            ratio = f">{float(sp_s[1:]) / max(rd, 0.01):.0f}x"
+            ratio = f">{float(sp_s[1:]) / rd:.0f}x"
         else:
-            ratio = f"{float(sp_s) / max(rd, 0.01):.1f}x"
-        print(f"| {name} | {rd:.2f} | {mib(rd_kb)} | {sp_s} | {mib(sp_kb)} | {ratio} |")
+            ratio = f"{float(sp_s) / rd:.0f}x"
+        print(f"| {name} | {rd:.4f} | {float(dyn_wall):.2f} | {mib(dyn_kb)} | {float(rd_s):.2f} | {sp_s} | "
+              f"{mib(sp_kb)} | {ratio} |")
 
 
 if __name__ == "__main__":

@@ -2,20 +2,23 @@
 # The benchmark suite of issue 7 (bench/README.md): kernels vs MuJoCo / DART / KDL, then the
 # generator's wall time and peak memory vs SymPy. Default: everything in well under 15 minutes on
 # 2 cores (SymPy capped at 60 s per case). --full: SymPy with the issue's 10-minute cap per case.
-#   scripts/run_benchmarks.sh [--full] [--build DIR] [--out DIR] [--only kernels|generator]
+# --cases a,b: only these generator cases (e.g. --cases iiwa7_fixed,rx90_general --full).
+#   scripts/run_benchmarks.sh [--full] [--build DIR] [--out DIR] [--only kernels|generator] [--cases LIST]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build-bench
 out=$root/bench/results
 sympy_cap=60
 only=
+cases_filter=
 while [[ $# -gt 0 ]]; do
   case $1 in
     --full) sympy_cap=600 ;;
     --build) build=$2; shift ;;
     --out) out=$2; shift ;;
     --only) only=$2; shift ;;
-    *) echo "usage: $0 [--full] [--build DIR] [--out DIR] [--only kernels|generator]" >&2; exit 2 ;;
+    --cases) cases_filter=$2; shift ;;
+    *) echo "usage: $0 [--full] [--build DIR] [--out DIR] [--only kernels|generator] [--cases LIST]" >&2; exit 2 ;;
   esac
   shift
 done
@@ -51,7 +54,19 @@ if [[ -z $only || $only == generator ]]; then
   : > "$out/generator.txt"
   for c in "${cases[@]}"; do
     IFS='|' read -r name yaml sympy_args <<< "$c"
-    # recoverdyn: derive + CSE + emission of every kernel; wall time and peak RSS from GNU time.
+    if [[ -n $cases_filter && ",$cases_filter," != *",$name,"* ]]; then continue; fi
+    # recoverdyn, like for like with SymPy: `--kernels dynamics` (H and C qd, CSE, emission), its
+    # in-process --timing total (no process start-up or determinism re-exec), median of 5 runs;
+    # wall time and peak RSS of the process from GNU time (last run).
+    totals=()
+    for run in 1 2 3 4 5; do
+      /usr/bin/time -f "%e %M" -o "$work/time" "$build/recoverdyn" generate "$yaml" -o "$work/dyn_$name" --kernels dynamics \
+        --timing > /dev/null 2> "$work/timing" || echo "recoverdyn --kernels dynamics failed on $name" >&2
+      totals+=("$(sed -n 's/.*total \([0-9.]*\) s.*/\1/p' "$work/timing")")
+    done
+    dyn_s=$(printf '%s\n' "${totals[@]}" | sort -g | sed -n 3p)
+    read -r dyn_wall dyn_kb < "$work/time"
+    # The full library (every kernel, the exact analysis for the failure-recovery kernels).
     /usr/bin/time -f "%e %M" -o "$work/time" "$build/recoverdyn" generate "$yaml" -o "$work/gen_$name" >/dev/null 2>&1 || echo "recoverdyn failed on $name" >&2
     read -r rd_s rd_kb < "$work/time"
     # SymPy: H and C qd, cse, ccode; capped.
@@ -62,7 +77,7 @@ if [[ -z $only || $only == generator ]]; then
     else
       sp_s=">$sympy_cap"
     fi
-    echo "$name $rd_s $rd_kb $sp_s $sp_kb" | tee -a "$out/generator.txt"
+    echo "$name $dyn_s $dyn_wall $dyn_kb $rd_s $rd_kb $sp_s $sp_kb" | tee -a "$out/generator.txt"
   done
   python3 "$root/bench/report.py" generator "$out/generator.txt" > "$out/generator.md"
   cat "$out/generator.md"

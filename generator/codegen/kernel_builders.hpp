@@ -5,10 +5,11 @@
 //                  potential_energy in a gravity field; christoffel where asked;
 //                  spring_force, damping_force for flexible joints (paper 2 eqs. 16a, 16b)
 //   free-floating  full_mass_matrix (base twist first), base_velocity, generalized_jacobian,
-//                  base_cm_from_system_cm. The base is eliminated numerically in the kernels
-//                  (Schur complement of the emitted full inertia, paper 1 eqs. A2-A4), and the
-//                  bias is the full quasi-velocity bias with the Euler-Poincare terms reduced
-//                  at the momentum-conserving base twist: c* = c_q - X^T c_b, X = H_bb^-1 H_bq.
+//                  base_cm_from_system_cm. mass_matrix (H*), bias (C* qd) and inverse_dynamics
+//                  eliminate the base symbolically, in closed form through the system CM, in one
+//                  straight-line program each (SpatialRecursions::reduced_dynamics, paper 1 eqs.
+//                  A2-A4); the other kernels (and the Lagrangian path) numerically, by the Schur
+//                  complement of the emitted full inertia with c* = c_q - X^T c_b, X = H_bb^-1 H_bq.
 //   paper 1        for every (failed i, sacrificed j) with h_ij not identically zero: the
 //                  reduced dynamics H~, C~ of eqs. (9)-(11), the failure-recovery computed
 //                  torque of eq. (12), and the PD law of eq. (23).
