@@ -15,6 +15,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace recoverdyn {
 
@@ -313,6 +314,21 @@ void UrdfImporter::walk(const urdf::Link& link, std::size_t owner, const Transfo
 
 UrdfImport UrdfImporter::run(const std::string& text) {
   urdf::ModelInterfaceSharedPtr model;
+  // urdfdom links hold their children by shared_ptr, so a URDF whose joints form a loop (a link
+  // that is its own parent, which parseURDF accepts) gives a model that never frees itself
+  // (LeakSanitizer, urdf fuzzer). Cut the parent/child pointers when the model is dropped.
+  struct ReleaseLinkGraph {
+    urdf::ModelInterfaceSharedPtr& model;
+    ~ReleaseLinkGraph() {
+      if (!model) return;
+      for (auto& [name, link] : model->links_) {
+        if (!link) continue;
+        link->child_links.clear();
+        link->child_joints.clear();
+        link->parent_joint.reset();
+      }
+    }
+  } release_link_graph{model};
   {
     CollectingOutput output;
     console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
@@ -325,6 +341,24 @@ UrdfImport UrdfImporter::run(const std::string& text) {
     }
     console_bridge::useOutputHandler(previous);
     if (!model) fail("", "not a valid URDF file" + (output.messages.empty() ? std::string() : ": " + output.messages));
+  }
+  // Every link must hang below the root through the joints. parseURDF accepts joint loops that
+  // are disconnected from the root (e.g. a joint whose parent and child are the same link); the
+  // walk below would silently drop those links and joints (fuzz finding,
+  // tests/data/fuzz/urdf/joint_with_itself_as_parent.urdf).
+  if (model->getRoot()) {
+    std::set<std::string> reached;
+    std::vector<urdf::LinkConstSharedPtr> open{model->getRoot()};
+    while (!open.empty()) {
+      urdf::LinkConstSharedPtr link = open.back();
+      open.pop_back();
+      if (!link || !reached.insert(link->name).second) continue;
+      for (const auto& child : link->child_links) open.push_back(child);
+    }
+    for (const auto& [name, link] : model->links_)
+      if (!reached.count(name))
+        fail("link '" + name + "'", "not connected to the root link '" + model->getRoot()->name +
+                                        "' through the joints (a joint loop, or a joint whose parent is its own child)");
   }
   std::string base_name = options_.base_link.value_or(model->getRoot() ? model->getRoot()->name : "");
   urdf::LinkConstSharedPtr base = model->getLink(base_name);

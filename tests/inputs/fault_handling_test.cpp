@@ -4,7 +4,9 @@
 // never anything else. The CLI rejects NaN / Inf states with exit status 2, and a failing
 // `generate` or `simulate` leaves no temporary or partial file behind.
 #include "fuzz/reader_entry_points.hpp"
+#include "generator/description/description_error.hpp"
 #include "generator/description/description_reader.hpp"
+#include "generator/description/urdf_reader.hpp"
 #include "tests/inputs/inputs_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -147,5 +149,22 @@ TEST_CASE("a scenario with a NaN or Inf initial state or set point is rejected",
     text.replace(at, from.size(), to);
     INFO(to);
     CHECK(fuzz::read_scenario_text(text, file) == fuzz::ReaderVerdict::rejected);
+  }
+}
+
+TEST_CASE("a URDF whose joints form a loop is rejected, not silently truncated", "[inputs][fuzz]") {
+  // Fuzz finding: a joint whose parent is its own child. urdfdom accepts the file; the links
+  // below the loop are not connected to the root, and the importer used to drop them (a 1-joint
+  // robot from a 3-joint file). Every link must hang below the root.
+  for (const char* name : {"joint_with_itself_as_parent.urdf", "joint_with_itself_as_parent_finding.urdf"}) {
+    const std::string file = source_path(std::string("tests/data/fuzz/urdf/") + name);
+    INFO(file);
+    CHECK(fuzz::read_urdf_text(read_text(file), file) == fuzz::ReaderVerdict::rejected);
+    try {
+      parse_urdf_description(read_text(file), file);
+      FAIL("accepted");
+    } catch (const DescriptionError& e) {
+      CHECK_THAT(e.what(), Catch::Contains("not connected to the root link"));
+    }
   }
 }
