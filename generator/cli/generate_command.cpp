@@ -12,7 +12,6 @@
 
 #include <fmt/format.h>
 
-#include <sys/personality.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -64,35 +63,8 @@ int run_registry(const GenerateCommandOptions& o) {
   return 0;
 }
 
-// GiNaC orders the operands of sums and products by hashes that include the addresses of its
-// type-info objects, so with address-space randomization two runs can build differently
-// associated (equal) expressions. The emitted program is canonicalized (straight_line_program),
-// and generation runs once more without randomization so that the same description and
-// generator give byte-identical files. No-op where the kernel refuses or it is already off.
-void run_without_address_randomization() {
-  const int current = personality(0xffffffff);
-  if (current == -1 || (current & ADDR_NO_RANDOMIZE) || std::getenv("RECOVERDYN_GENERATE_REEXEC")) return;
-  if (personality(static_cast<unsigned long>(current) | ADDR_NO_RANDOMIZE) == -1) return;
-  std::ifstream cmdline("/proc/self/cmdline", std::ios::binary);
-  std::string all((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
-  std::vector<std::string> args;
-  for (std::size_t at = 0; at < all.size();) {
-    std::size_t end = all.find('\0', at);
-    if (end == std::string::npos) end = all.size();
-    args.push_back(all.substr(at, end - at));
-    at = end + 1;
-  }
-  if (args.empty()) return;
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  setenv("RECOVERDYN_GENERATE_REEXEC", "1", 1);
-  execv("/proc/self/exe", argv.data());  // returns only on failure: carry on randomized
-}
-
 int run_generate(const GenerateCommandOptions& o) {
   if (!o.registry.empty()) return run_registry(o);
-  run_without_address_randomization();
   if (o.inputs.size() != 1) throw UsageError("generate: expected exactly one robot description");
   if (o.output_directory.empty()) throw UsageError("generate: -o DIR is required");
   codegen::GenerateOptions options;
