@@ -24,7 +24,7 @@ const codegen::KernelStatistics* find(const codegen::GeneratedLibrary& lib, cons
 }
 }  // namespace
 
-TEST_CASE("--kernels dynamics emits H and C qd with the full library's programs", "[codegen]") {
+TEST_CASE("generate --kernels dynamics emits H and C qd with the full library's programs", "[codegen]") {
   for (const char* robot_name : {"pd1991_fixed_2link", "pd1991_free_floating"}) {
     CAPTURE(robot_name);
     const RobotDescription robot =
@@ -49,7 +49,7 @@ TEST_CASE("--kernels dynamics emits H and C qd with the full library's programs"
   }
 }
 
-TEST_CASE("--kernels dynamics refuses a flexible-joint robot (exit 2, no files)", "[codegen]") {
+TEST_CASE("generate --kernels dynamics refuses a flexible-joint robot (exit 2, no files)", "[codegen]") {
   const fs::path cli = fs::path(RECOVERDYN_BINARY_DIR) / "recoverdyn";
   REQUIRE(fs::exists(cli));
   const fs::path out = fs::temp_directory_path() / ("recoverdyn_dynamics_only_" + std::to_string(::getpid()));
