@@ -27,7 +27,9 @@ esc() { sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g'; }
 md "# recoverdyn main job"
 md ""
 md "Papadopoulos & Dubowsky (1991), *Failure recovery control for space robotic systems*: exact"
-md "recoverability analysis of the paper's robots, and the simulations of its examples (Figs. 2, 4-7)."
+md "recoverability analysis of the paper's robots, and the simulations of its examples (Figs. 2, 4-7);"
+md "the UR5 (URDF) through the same pipeline; Nanos & Papadopoulos (2015), flexible-joint space"
+md "manipulators: the decoupling singularities (eq. 47, Fig. 10), Examples 1-2 (Figs. 6-9, 12-16)."
 md "Generated $(date -u '+%Y-%m-%d %H:%M UTC') by \`scripts/main_job.sh\` with \`$("$bin" --version 2>/dev/null)\`."
 md ""
 html "<h1>recoverdyn main job</h1><p>Papadopoulos &amp; Dubowsky (1991), <i>Failure recovery control for space robotic systems</i>: exact recoverability analysis and simulations of the paper's examples.</p>"
@@ -171,9 +173,26 @@ done
 # ------------------------------------------------------------------ paper 2 (issue 6)
 # Model-based motor PID gains (eqs. 36-39) next to the paper's (40), and the Example 2 motion as a
 # sequence of inertial frames (Fig. 16).
-md "## Paper 2: flexible-joint controllers"
+md "## Paper 2: flexible-joint structure and controllers"
 md ""
-html "<h2>Paper 2: flexible-joint controllers</h2>"
+html "<h2>Paper 2: flexible-joint structure and controllers</h2>"
+# The exact structure of the flexible-joint model: H_q,theta_m triangularity (31a/31b), det A(q) of
+# the decoupling matrix (44) and its singular set (47) with a20*, a21*, a22*, and Fig. 10.
+flexible="$repo/robots/np2015_flexible_planar.yaml"
+echo "main_job: analyze np2015_flexible_planar" >&2
+if "$bin" analyze "$flexible" --markdown --figures "$out/figures" > "$out/analysis/np2015_flexible_planar.md" 2> "$out/analysis/np2015_flexible_planar.log" &&
+   "$bin" analyze "$flexible" --json > "$out/analysis/np2015_flexible_planar.json" 2>> "$out/analysis/np2015_flexible_planar.log"; then
+  md "Decoupling matrix A(q) (eq. 44), its determinant and the singular set det A = 0 (eq. 47) with a20*, a21*, a22*: [report](analysis/np2015_flexible_planar.md) · [JSON](analysis/np2015_flexible_planar.json) (key \`decoupling\`)"
+  md ""
+  md "$(grep -m1 'numerically a20' "$out/analysis/np2015_flexible_planar.md" | sed 's/^ *//')"
+  md ""
+  md "![det A = 0 (Fig. 10)](figures/np2015_flexible_planar_decoupling.png)"
+  html "<p>Decoupling matrix A(q) (eq. 44) and its singular set (eq. 47): <a href=\"analysis/np2015_flexible_planar.md\">report</a> · <a href=\"analysis/np2015_flexible_planar.json\">JSON</a><br><img src=\"figures/np2015_flexible_planar_decoupling.svg\" width=\"800\"></p>"
+else
+  md "- **np2015_flexible_planar**: analysis failed, see [log](analysis/np2015_flexible_planar.log)"
+  html "<p>np2015_flexible_planar: analysis failed, see <a href=\"analysis/np2015_flexible_planar.log\">log</a></p>"
+fi
+md ""
 if "$bin" tune "$repo/robots/np2015_flexible_planar.yaml" > "$out/analysis/np2015_tune.txt" 2>&1; then
   md "Motor PID gains by pole placement (eqs. 36-39) against the paper's (40): [np2015_tune.txt](analysis/np2015_tune.txt)"
   html "<p>Motor PID gains (eqs. 36-39) against the paper's (40): <a href=\"analysis/np2015_tune.txt\">np2015_tune.txt</a></p>"
