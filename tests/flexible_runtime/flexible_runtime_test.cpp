@@ -137,7 +137,7 @@ TEST_CASE("feedback linearization (45) is exact off the singular set and singula
 TEST_CASE("Example 2: the end effector tracks the circle, internal dynamics bounded, momentum conserved",
           "[flexible][simulation]") {
   Scenario ex2 = testing::load_flexible_scenario("np2015_ex2_circle");
-  ex2.setup.duration = 10;  // the first tenth of the circle: speeds up from rest through the stiff start
+  // The whole of Example 2: 100 s around the circle and 20 s at rest on its end point.
   RobotModel model(*ex2.kernels);
   auto law = make_controller(ex2, model);
   SimulationResult run = Simulator(model, *law, ex2.setup).run();
@@ -151,24 +151,45 @@ TEST_CASE("Example 2: the end effector tracks the circle, internal dynamics boun
   double worst = 0;
   for (std::size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::hypot(ex[i] - dx[i], ey[i] - dy[i]));
   CHECK(worst < 1e-4);
-  // It did move along the circle (a chord of a few decimetres, not a standstill).
-  CHECK(std::hypot(dx.back() - dx.front(), dy.back() - dy.front()) > 0.05);
-  // Internal (zero) dynamics: the gear-output angles stay next to their links; the deflection
-  // theta_m - q is the joint torque over k (about 1e-3 rad here), not growing.
+  // It went once around the circle (length 2 pi 1.5 m) and back to its start point.
+  double travelled = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) travelled += std::hypot(ex[i] - ex[i - 1], ey[i] - ey[i - 1]);
+  CHECK(travelled == Approx(2 * M_PI * 1.5).epsilon(1e-3));
+  CHECK(std::hypot(ex.back() - ex.front(), ey.back() - ey.front()) < 1e-4);
+  // Internal (zero) dynamics: the gear-output angles stay next to their links. The deflection
+  // theta_m - q is the spring torque over k (k = 1000 N m/rad): a few 1e-2 rad while the circle
+  // is travelled at speed, back to ~0 once the arm is at rest on the end point - bounded, not
+  // growing.
+  // What the drive transmits, k (theta_m - q) + b (theta_m_dot - q_dot), is the motor torque
+  // through the gear, n tau_m, less the rotor's own inertia n^2 I_m theta_m_dd (0.05 kg m^2):
+  // the deflection is the physical one for the torques applied (Table 2: n 50, k 1000, b 14.1).
+  const double gear = 50, stiffness = 1000, damping = 14.1;
   for (int k = 1; k <= 2; ++k) {
-    const auto q = run.series("q" + std::to_string(k)), m = run.series("theta_m" + std::to_string(k));
-    double deflection = 0;
-    for (std::size_t i = 0; i < q.size(); ++i) deflection = std::max(deflection, std::abs(m[i] - q[i]));
+    const std::string j = std::to_string(k);
+    const auto q = run.series("q" + j), m = run.series("theta_m" + j), qd = run.series("q" + j + "_dot"),
+               md = run.series("theta_m" + j + "_dot"), tau = run.series("motor_torque" + j);
+    double deflection = 0, transmitted = 0, mismatch = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      deflection = std::max(deflection, std::abs(m[i] - q[i]));
+      transmitted = std::max(transmitted, std::abs(gear * tau[i]));
+      mismatch = std::max(mismatch, std::abs(stiffness * (m[i] - q[i]) + damping * (md[i] - qd[i]) - gear * tau[i]));
+    }
+    CAPTURE(k, deflection, transmitted, mismatch);
     CHECK(std::isfinite(deflection));
-    CHECK(deflection < 0.02);
+    CHECK(deflection < 0.3);
+    CHECK(mismatch < 1e-3 * transmitted);
+    CHECK(std::abs(m.back() - q.back()) < 1e-3);  // at rest on the end point
   }
   // Angular momentum about the system CM stays zero (full floating-base model, eq. 10).
   const auto L = run.series("angular_momentum"), scale = run.series("momentum_scale");
   for (std::size_t i = 0; i < L.size(); ++i) CHECK(std::abs(L[i]) <= 1e-10 * scale[i] + 1e-12);
-  // Energy: T + V_el - W stays at its start (W includes the damper dissipation).
-  double energy = 0;
+  // Energy: T + V_el - W stays at its start (W includes the damper dissipation), to the
+  // integrator's tolerance (1e-7) relative to the largest kinetic energy of the run.
+  double energy = 0, kinetic = 0;
   for (double v : run.series("energy_balance")) energy = std::max(energy, std::abs(v));
-  CHECK(energy < 1e-4);
+  for (double v : run.series("kinetic_energy")) kinetic = std::max(kinetic, v);
+  WARN("Example 2: max |energy balance| " << energy << " J, max kinetic energy " << kinetic << " J");
+  CHECK(energy < 1e-4 * kinetic);
 
   // Spacecraft attitude rate: no ringing at the joint resonance. The drive resonance of (39b),
   // omega_res = sqrt(k / I_bar) ~ 141 rad/s, and the link-on-spring modes (~1 rad/s) would show in
