@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace recoverdyn::cli {
@@ -31,6 +32,10 @@ std::string to_latex(const GiNaC::ex& e);
 
 // Writes `content` to `path` through a temporary file and rename(): never a half-written file.
 void write_file_atomically(const std::string& path, const std::string& content);
+// Several files (path, content) as one unit: all are written to temporaries first and renamed
+// into place only when every one is complete, so an error or an interrupt leaves the previous
+// files untouched (a generated robot's four files never mix two generations).
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 using CommandRunner = std::function<int()>;
 void register_derive(CLI::App& app, CommandRunner& run);

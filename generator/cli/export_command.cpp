@@ -32,8 +32,9 @@ int run_export(const ExportOptions& o) {
   UrdfExport out = export_urdf(robot, urdf_path.filename().string());
   fs::path overlay_path = urdf_path;
   overlay_path.replace_extension(".overlay.yaml");
-  write_file_atomically(urdf_path.string(), out.urdf);
-  if (out.overlay) write_file_atomically(overlay_path.string(), *out.overlay);
+  std::vector<std::pair<std::string, std::string>> outputs{{urdf_path.string(), out.urdf}};
+  if (out.overlay) outputs.emplace_back(overlay_path.string(), *out.overlay);
+  write_files_atomically(outputs);  // the URDF and its overlay together or not at all
   if (!o.quiet) {
     for (const auto& note : out.notes) std::cerr << "note: " << note << "\n";
     std::cerr << fmt::format("wrote {}{}\n", urdf_path.string(), out.overlay ? " and " + overlay_path.string() : "");

@@ -91,8 +91,10 @@ int run_generate(const GenerateCommandOptions& o) {
   codegen::GeneratedLibrary lib = codegen::generate_robot_library(robot, label, options);
   auto generated = std::chrono::steady_clock::now();
   std::filesystem::create_directories(o.output_directory);
+  std::vector<std::pair<std::string, std::string>> outputs;
   for (const auto& file : lib.files)
-    write_file_atomically((std::filesystem::path(o.output_directory) / file.name).string(), file.content);
+    outputs.emplace_back((std::filesystem::path(o.output_directory) / file.name).string(), file.content);
+  write_files_atomically(outputs);
   auto end = std::chrono::steady_clock::now();
   auto between = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
   double seconds = between(start, end);

@@ -168,6 +168,26 @@ TEST_CASE("generate interrupted by SIGTERM while writing a kernel file leaves no
   CHECK(fs::is_empty(out));  // nothing of the interrupted file, nothing after it
 }
 
+TEST_CASE("generate interrupted while writing its second file keeps the previous generation whole", "[inputs][cli][signal]") {
+  // The four files of a generated robot are written to temporaries and renamed only when all are
+  // complete: an interrupt while the .cpp (the second file) is being written must leave the
+  // previous generation's four files exactly as they were, the header included.
+  fs::path dir = scratch("interrupt_generate_second");
+  fs::path out = dir / "out";
+  fs::create_directories(out);
+  const std::vector<std::string> names{"pd1991_fixed_2link.hpp", "pd1991_fixed_2link.cpp", "pd1991_fixed_2link_eigen.hpp",
+                                       "pd1991_fixed_2link_kernel_table.cpp"};
+  for (const auto& name : names) std::ofstream(out / name) << "// previous generation of " << name << "\n";
+  InterruptedRun run = interrupt_mid_write({"generate", source_path("robots/pd1991_fixed_2link.yaml"), "-o", out.string()},
+                                           out / "pd1991_fixed_2link.cpp", dir / "log.txt", SIGINT);
+  INFO(read_text((dir / "log.txt").string()));
+  REQUIRE(run.reached_write);
+  REQUIRE(WIFSIGNALED(run.wait_status));
+  CHECK(WTERMSIG(run.wait_status) == SIGINT);
+  CHECK(temporary_files(dir).empty());
+  for (const auto& name : names) CHECK(read_text((out / name).string()) == "// previous generation of " + name + "\n");
+}
+
 TEST_CASE("simulate stopped at a singular configuration writes a complete, valid CSV and exits 3", "[inputs][cli]") {
   // tests/runtime: driving q1 of the Fig. 2 arm by 90 deg forces q2 through h12 = 0 (paper 1
   // eq. 22), where the recovery law (20) is singular. Through the CLI, the rows so far must be
