@@ -20,6 +20,18 @@ using Kind = KernelArgument::Kind;
 
 namespace {
 
+// Body of a coriolis_matrix kernel: C_ij = sum_k c_ijk qd_k (paper 1 eq. 8), the Christoffel
+// symbols from the inertia derivatives that `derivative_helper` (H and dH/dq_k) provides.
+std::string coriolis_from_derivatives_body(const std::string& derivative_helper) {
+  return "  double H[dof * dof];\n  double dH[dof * dof * dof];\n  double gamma[dof * dof * dof];\n"
+         "  " + derivative_helper + "(q, H, dH, p);\n  christoffel_from_derivatives(dH, gamma);\n"
+         "  for (int ij = 0; ij < dof * dof; ++ij) {\n"
+         "    double t = 0.0;\n"
+         "    for (int k = 0; k < dof; ++k) t += gamma[ij * dof + k] * qd[k];\n"
+         "    C[ij] = t;\n"
+         "  }\n";
+}
+
 KernelArgument in(const std::string& name, int rows, int cols, const std::string& doc) {
   return {Kind::input_array, name, rows, cols, doc};
 }
@@ -399,13 +411,7 @@ void Builder::build_generic_dynamics() {
     k.doc = "Coriolis matrix C_ij = sum_k c_ijk qd_k from the Christoffel symbols (paper 1 eq. 8), so that dH/dt - 2C "
             "is skew-symmetric.";
     k.args = {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("C", n_, n_, "C(q, qd)"), parameters()};
-    k.body = "  double H[dof * dof];\n  double dH[dof * dof * dof];\n  double gamma[dof * dof * dof];\n"
-             "  inertia_derivatives(q, H, dH, p);\n  christoffel_from_derivatives(dH, gamma);\n"
-             "  for (int ij = 0; ij < dof * dof; ++ij) {\n"
-             "    double t = 0.0;\n"
-             "    for (int k = 0; k < dof; ++k) t += gamma[ij * dof + k] * qd[k];\n"
-             "    C[ij] = t;\n"
-             "  }\n";
+    k.body = coriolis_from_derivatives_body("inertia_derivatives");
     k.count = helper.count + christoffel_from_derivatives_count(n_) + coriolis_from_christoffel_count(n_);
     result_.kernels.push_back(k);
     if (result_.christoffel) {
@@ -668,13 +674,7 @@ void Builder::build_free_floating_dynamics() {
     k.doc = "Coriolis matrix of the free-floating system, C*_ij = sum_k c*_ijk qd_k with the Christoffel symbols of "
             "H* (paper 1 eq. 8), so that dH*/dt - 2C* is skew-symmetric and C* qd = b*.";
     k.args = {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("C", n_, n_, "C*(q, qd)"), parameters()};
-    k.body = "  double H[dof * dof];\n  double dH[dof * dof * dof];\n  double gamma[dof * dof * dof];\n"
-             "  reduced_inertia_derivatives(q, H, dH, p);\n  christoffel_from_derivatives(dH, gamma);\n"
-             "  for (int ij = 0; ij < dof * dof; ++ij) {\n"
-             "    double t = 0.0;\n"
-             "    for (int k = 0; k < dof; ++k) t += gamma[ij * dof + k] * qd[k];\n"
-             "    C[ij] = t;\n"
-             "  }\n";
+    k.body = coriolis_from_derivatives_body("reduced_inertia_derivatives");
     k.count = derivative_count + christoffel_from_derivatives_count(n_) + coriolis_from_christoffel_count(n_);
     result_.kernels.push_back(k);
   }
