@@ -13,10 +13,10 @@ find_path(RECOVERDYN_BENCH_KDL_INCLUDE_DIR kdl/chaindynparam.hpp)
 set(peers ${PROJECT_SOURCE_DIR}/tests/peers/support)
 add_executable(recoverdyn_kernel_bench
   kernel_bench.cpp
-  # The peer models are the cross-validation's own: PeerRobot from the RobotDescription, and
-  # MuJoCo's MJCF writer. DART / KDL objects are built from the same PeerRobot in bench_peers.cpp
-  # (the tests' builders hide them behind the PeerEngine interface, whose calls allocate).
-  ${peers}/peer_robot.cpp ${peers}/mujoco_peer.cpp
+  # The peer models are the cross-validation's own: PeerRobot from the RobotDescription,
+  # MuJoCo's MJCF writer, the DART skeleton and the KDL chain builders. bench_peers.cpp times
+  # them directly (the tests' PeerEngine interface allocates on every call).
+  ${peers}/peer_robot.cpp ${peers}/mujoco_peer.cpp ${peers}/dart_peer.cpp ${peers}/kdl_peer.cpp
   bench_peers.cpp)
 target_include_directories(recoverdyn_kernel_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(recoverdyn_kernel_bench SYSTEM PRIVATE

@@ -1,11 +1,9 @@
 #include "bench/bench_peers.hpp"
 
+#include "tests/peers/support/dart_peer.hpp"
+#include "tests/peers/support/kdl_peer.hpp"
 #include "tests/peers/support/mujoco_peer.hpp"
 
-#include <dart/dynamics/BodyNode.hpp>
-#include <dart/dynamics/FreeJoint.hpp>
-#include <dart/dynamics/Inertia.hpp>
-#include <dart/dynamics/RevoluteJoint.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
@@ -99,36 +97,13 @@ class MujocoEngine final : public BenchEngine {
 };
 
 // ---------------------------------------------------------------- DART
-// Skeleton as in tests/peers/support/dart_peer.cpp. Timed: setPositions (+ setVelocities,
+// The skeleton of tests/peers/support/dart_peer.cpp. Timed: setPositions (+ setVelocities,
 // setAccelerations / setForces) and getMassMatrix / computeInverseDynamics /
 // computeForwardDynamics (articulated-body algorithm).
 class DartEngine final : public BenchEngine {
  public:
   explicit DartEngine(const peers::PeerRobot& robot)
-      : floating_(robot.moving_base()), skeleton_(dart::dynamics::Skeleton::create(robot.name)) {
-    using namespace dart::dynamics;
-    auto inertia = [](const peers::PeerBody& b) { return Inertia(b.mass, b.com, b.inertia); };
-    BodyNode* parent = nullptr;
-    if (floating_) {
-      FreeJoint::Properties joint;
-      joint.mName = "base";
-      BodyNode::Properties body;
-      body.mName = "base";
-      body.mInertia = inertia(robot.base);
-      parent = skeleton_->createJointAndBodyNodePair<FreeJoint>(nullptr, joint, body).second;
-    }
-    for (const peers::PeerLink& link : robot.links) {
-      RevoluteJoint::Properties joint;
-      joint.mName = link.joint_name;
-      joint.mAxis = link.axis;
-      joint.mT_ParentBodyToJoint = link.placement;
-      joint.mT_ChildBodyToJoint = Eigen::Isometry3d::Identity();
-      BodyNode::Properties body;
-      body.mName = link.body_name;
-      body.mInertia = inertia(link.body);
-      parent = skeleton_->createJointAndBodyNodePair<RevoluteJoint>(parent, joint, body).second;
-    }
-    skeleton_->setGravity(robot.gravity);
+      : floating_(robot.moving_base()), skeleton_(peers::make_dart_skeleton(robot)) {
     const int n = static_cast<int>(skeleton_->getNumDofs());
     positions_ = Eigen::VectorXd::Zero(n);
     vector_ = Eigen::VectorXd::Zero(n);
@@ -170,33 +145,14 @@ class DartEngine final : public BenchEngine {
 };
 
 // ---------------------------------------------------------------- KDL
-// Chain as in tests/peers/support/kdl_peer.cpp. Timed: ChainDynParam::JntToMass,
+// The chain of tests/peers/support/kdl_peer.cpp. Timed: ChainDynParam::JntToMass,
 // ChainIdSolver_RNE::CartToJnt (no external wrenches), ChainFdSolver_RNE::CartToJnt.
 KDL::Vector kdl(const Eigen::Vector3d& v) { return KDL::Vector(v.x(), v.y(), v.z()); }
-KDL::Frame kdl(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
-  return KDL::Frame(KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
-                    kdl(Eigen::Vector3d(t.translation())));
-}
-KDL::Chain kdl_chain(const peers::PeerRobot& robot) {
-  if (robot.moving_base()) throw std::invalid_argument("KDL models fixed bases only");
-  KDL::Chain c;
-  for (const peers::PeerLink& link : robot.links) {
-    const Eigen::Matrix3d& I = link.body.inertia;
-    KDL::RigidBodyInertia inertia(link.body.mass, kdl(link.body.com),
-                                  KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
-    KDL::Joint joint(link.joint_name, kdl(Eigen::Vector3d(link.placement.translation())),
-                     kdl(Eigen::Vector3d(link.placement.linear() * link.axis)), KDL::Joint::RotAxis);
-    c.addSegment(KDL::Segment(link.body_name, joint, kdl(link.placement), inertia));
-  }
-  return c;
-}
-
 class KdlEngine final : public BenchEngine {
  public:
   explicit KdlEngine(const peers::PeerRobot& robot)
       : n_(robot.joint_count()),
-        chain_(kdl_chain(robot)),
+        chain_(peers::make_kdl_chain(robot)),
         mass_(chain_, kdl(robot.gravity)),
         inverse_(chain_, kdl(robot.gravity)),
         forward_(chain_, kdl(robot.gravity)),

@@ -16,33 +16,43 @@ using namespace dart::dynamics;
 
 Inertia inertia(const PeerBody& b) { return Inertia(b.mass, b.com, b.inertia); }
 
+}  // namespace
+
+SkeletonPtr make_dart_skeleton(const PeerRobot& robot) {
+  SkeletonPtr skeleton = Skeleton::create(robot.name);
+  const bool floating = robot.moving_base();
+  BodyNode* parent = nullptr;  // the world
+  if (floating) {
+    FreeJoint::Properties joint;
+    joint.mName = "base";
+    BodyNode::Properties body;
+    body.mName = "base";
+    body.mInertia = inertia(robot.base);
+    parent = skeleton->createJointAndBodyNodePair<FreeJoint>(nullptr, joint, body).second;
+  }
+  for (const PeerLink& link : robot.links) {
+    // Child body frame = parent * placement * Rot(axis, q): the joint frame coincides with
+    // the child body frame (identity child-to-joint transform).
+    RevoluteJoint::Properties joint;
+    joint.mName = link.joint_name;
+    joint.mAxis = link.axis;
+    joint.mT_ParentBodyToJoint = link.placement;
+    joint.mT_ChildBodyToJoint = Eigen::Isometry3d::Identity();
+    BodyNode::Properties body;
+    body.mName = link.body_name;
+    body.mInertia = inertia(link.body);
+    parent = skeleton->createJointAndBodyNodePair<RevoluteJoint>(parent, joint, body).second;
+  }
+  skeleton->setGravity(robot.gravity);
+  return skeleton;
+}
+
+namespace {
+
 class DartPeer final : public PeerEngine {
  public:
   explicit DartPeer(const PeerRobot& robot)
-      : floating_(robot.moving_base()), joints_(robot.joint_count()), skeleton_(Skeleton::create(robot.name)) {
-    BodyNode* parent = nullptr;  // the world
-    if (floating_) {
-      FreeJoint::Properties joint;
-      joint.mName = "base";
-      BodyNode::Properties body;
-      body.mName = "base";
-      body.mInertia = inertia(robot.base);
-      parent = skeleton_->createJointAndBodyNodePair<FreeJoint>(nullptr, joint, body).second;
-    }
-    for (const PeerLink& link : robot.links) {
-      // Child body frame = parent * placement * Rot(axis, q): the joint frame coincides with
-      // the child body frame (identity child-to-joint transform).
-      RevoluteJoint::Properties joint;
-      joint.mName = link.joint_name;
-      joint.mAxis = link.axis;
-      joint.mT_ParentBodyToJoint = link.placement;
-      joint.mT_ChildBodyToJoint = Eigen::Isometry3d::Identity();
-      BodyNode::Properties body;
-      body.mName = link.body_name;
-      body.mInertia = inertia(link.body);
-      parent = skeleton_->createJointAndBodyNodePair<RevoluteJoint>(parent, joint, body).second;
-    }
-    skeleton_->setGravity(robot.gravity);
+      : floating_(robot.moving_base()), joints_(robot.joint_count()), skeleton_(make_dart_skeleton(robot)) {
     if (static_cast<int>(skeleton_->getNumDofs()) != velocity_dim())
       throw std::logic_error("DART skeleton has an unexpected number of dofs");
   }

@@ -7,9 +7,15 @@
 #include "tests/peers/support/peer_engine.hpp"
 #include "tests/peers/support/peer_robot.hpp"
 
+#include <dart/dynamics/Skeleton.hpp>
+
 #include <memory>
 
 namespace recoverdyn::peers {
+
+// The robot as a DART skeleton (a FreeJoint base for moving bases; the child body frame is
+// parent * placement * Rot(axis, q)). Shared by the peer engine and the benchmarks.
+dart::dynamics::SkeletonPtr make_dart_skeleton(const PeerRobot& robot);
 
 std::unique_ptr<PeerEngine> make_dart_peer(const PeerRobot& robot);
 

@@ -25,7 +25,9 @@ KDL::RigidBodyInertia kdl(const PeerBody& b) {
   return KDL::RigidBodyInertia(b.mass, kdl(b.com), KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
 }
 
-KDL::Chain chain(const PeerRobot& robot) {
+}  // namespace
+
+KDL::Chain make_kdl_chain(const PeerRobot& robot) {
   if (robot.moving_base()) throw std::invalid_argument("the KDL peer models fixed bases only");
   KDL::Chain c;
   for (const PeerLink& link : robot.links) {
@@ -39,10 +41,12 @@ KDL::Chain chain(const PeerRobot& robot) {
   return c;
 }
 
+namespace {
+
 class KdlPeer final : public PeerEngine {
  public:
   explicit KdlPeer(const PeerRobot& robot)
-      : joints_(robot.joint_count()), chain_(chain(robot)), solver_(chain_, kdl(robot.gravity)), q_(joints_), qd_(joints_) {
+      : joints_(robot.joint_count()), chain_(make_kdl_chain(robot)), solver_(chain_, kdl(robot.gravity)), q_(joints_), qd_(joints_) {
     if (static_cast<int>(chain_.getNrOfJoints()) != joints_) throw std::logic_error("KDL chain has an unexpected number of joints");
   }
 

@@ -7,9 +7,15 @@
 #include "tests/peers/support/peer_engine.hpp"
 #include "tests/peers/support/peer_robot.hpp"
 
+#include <kdl/chain.hpp>
+
 #include <memory>
 
 namespace recoverdyn::peers {
+
+// The fixed-base robot as a KDL chain in the kdl_parser layout above. Shared by the peer engine
+// and the benchmarks.
+KDL::Chain make_kdl_chain(const PeerRobot& robot);
 
 std::unique_ptr<PeerEngine> make_kdl_peer(const PeerRobot& robot);
 
