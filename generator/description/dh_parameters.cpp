@@ -1,7 +1,7 @@
 #include "generator/description/dh_parameters.hpp"
 
 #include "generator/description/exact_text.hpp"
-#include "generator/model/kinematic_model.hpp"
+#include "generator/symbolic/rotation.hpp"
 
 #include <cmath>
 

@@ -3,7 +3,7 @@
 #include "generator/description/description_error.hpp"
 #include "generator/description/description_reader.hpp"
 #include "generator/description/exact_text.hpp"
-#include "generator/model/kinematic_model.hpp"
+#include "generator/symbolic/rotation.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>

@@ -6,6 +6,7 @@
 
 #include "generator/description/robot_description.hpp"
 #include "generator/symbolic/coordinates.hpp"
+#include "generator/symbolic/rotation.hpp"  // rpy_rotation, skew, cross: used with the model
 
 #include <ginac/ginac.h>
 
@@ -44,12 +45,5 @@ struct KinematicModel {
 };
 
 KinematicModel build_kinematics(const RobotDescription& robot);
-
-// Exact rotation matrix Rz(yaw) Ry(pitch) Rx(roll). Multiples of pi/4 are exact; other angles
-// are replaced by the nearest rational point of the circle (|error| < 1e-18 rad), which keeps
-// the matrix exactly orthogonal.
-GiNaC::matrix rpy_rotation(const GiNaC::ex& roll, const GiNaC::ex& pitch, const GiNaC::ex& yaw);
-GiNaC::matrix skew(const GiNaC::matrix& v);
-GiNaC::matrix cross(const GiNaC::matrix& a, const GiNaC::matrix& b);
 
 }  // namespace recoverdyn
