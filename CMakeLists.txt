@@ -3,11 +3,12 @@ project(recoverdyn VERSION 0.1.0 LANGUAGES CXX)
 
 # recoverdyn has two halves with a one-way data flow:
 #   generator/ (GiNaC)  description -> symbolic model -> analysis / emitted code
-#   runtime/   (Eigen)  links the committed kernels in generated/, never needs GiNaC
-# RECOVERDYN_WITH_GENERATOR=OFF builds the runtime and generated kernels alone.
+#   runtime/   (Eigen)  runs the committed kernels in generated/, never needs GiNaC
+# RECOVERDYN_WITH_GENERATOR=OFF builds the runtime and generated kernels alone. The layers and
+# what each may include: the recoverdyn_layer() table below.
 option(RECOVERDYN_WITH_GENERATOR "Build the GiNaC-based generator and the recoverdyn CLI" ON)
 option(RECOVERDYN_BUILD_TESTS "Build the Catch2 test suite" ON)
-# Robustness builds (issue 8; scripts/setup_and_test.sh, scripts/fuzz.sh): each in its own
+# Robustness builds (scripts/setup_and_test.sh, scripts/fuzz.sh): each in its own
 # build directory. RECOVERDYN_FUZZ needs clang and builds the libFuzzer harnesses of fuzz/.
 option(RECOVERDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (any report aborts)" OFF)
 option(RECOVERDYN_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang; implies the sanitizers)" OFF)
@@ -37,37 +38,71 @@ find_package(Boost REQUIRED)
 
 set(RECOVERDYN_WARNINGS -Wall -Wextra -Werror)
 
-# ---------------------------------------------------------------- generator
 if(RECOVERDYN_WITH_GENERATOR)
   pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
-  file(GLOB_RECURSE GENERATOR_SOURCES CONFIGURE_DEPENDS generator/*.cpp)
-  list(FILTER GENERATOR_SOURCES EXCLUDE REGEX "generator/cli/main\\.cpp$")
-  add_library(recoverdyn_generator STATIC ${GENERATOR_SOURCES})
-  target_include_directories(recoverdyn_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(recoverdyn_generator PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt
-                        nlohmann_json::nlohmann_json Eigen3::Eigen)
-  target_compile_options(recoverdyn_generator PRIVATE ${RECOVERDYN_WARNINGS})
   # URDF import (generator/description/urdf_reader.cpp): urdfdom, Debian liburdfdom-dev.
   pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-  target_link_libraries(recoverdyn_generator PUBLIC PkgConfig::URDFDOM)
+endif()
+# Stiff integration: SUNDIALS CVODE BDF with the dense direct solver (libsundials-dev).
+find_package(SUNDIALS 6 REQUIRED CONFIG)
+
+# ---------------------------------------------------------------- layers
+# One library per layer, lowest first. USES is the whole dependency table: each library links
+# exactly the layers it uses, and the build fails on an #include of any other layer
+# (recoverdyn_layer_check, cmake/CheckLayers.cmake; tests/layers shows it failing). The data
+# flow: description -> model -> dynamics -> analysis / codegen -> generated/ -> runtime; the
+# runtime is declared first because codegen and the robots build on its kernel table.
+#
+#   layer        directory              may include (besides itself)
+#   support      support/               -            YAML field reading, InputError; no GiNaC
+#   runtime      runtime/               support      Eigen/odeint/CVODE, never GiNaC
+#   robots       generated/             runtime      the committed kernels and their tables
+#   symbolic     generator/symbolic     -            expressions, coordinates, exact rotations
+#   description  generator/description  symbolic support
+#   model        generator/model        description symbolic
+#   dynamics     generator/dynamics     model description symbolic
+#   analysis     generator/analysis     dynamics description symbolic
+#   codegen      generator/codegen      dynamics model description symbolic runtime
+#                                       (it emits code against the runtime's kernel catalogue)
+#   compile      generator/compile      codegen and below: robots compiled at run time
+#   cli          generator/cli          every layer  the `recoverdyn` executable
+include(cmake/RecoverdynLayers.cmake)
+recoverdyn_layer(support     DIRS support)
+recoverdyn_layer(runtime     DIRS runtime               USES support)
+# An object library: every robot's table is linked into each program that links the robots
+# directly (programs do; objects do not pass on through a static library that uses them).
+recoverdyn_layer(robots      DIRS generated             OBJECT USES runtime)
+recoverdyn_layer(symbolic    DIRS generator/symbolic    GENERATOR)
+recoverdyn_layer(description DIRS generator/description GENERATOR USES symbolic support)
+recoverdyn_layer(model       DIRS generator/model       GENERATOR USES description symbolic)
+recoverdyn_layer(dynamics    DIRS generator/dynamics    GENERATOR USES model description symbolic)
+recoverdyn_layer(analysis    DIRS generator/analysis    GENERATOR USES dynamics description symbolic)
+recoverdyn_layer(codegen     DIRS generator/codegen     GENERATOR USES dynamics model description symbolic runtime)
+recoverdyn_layer(compile     DIRS generator/compile     GENERATOR USES codegen description support runtime)
+recoverdyn_layer(cli         DIRS generator/cli         GENERATOR EXCLUDE "generator/cli/main\\.cpp$"
+                 USES compile analysis codegen dynamics model description symbolic support robots runtime)
+recoverdyn_layer_check()
+
+target_link_libraries(recoverdyn_support PUBLIC yaml-cpp)
+target_link_libraries(recoverdyn_runtime PUBLIC Eigen3::Eigen fmt::fmt Boost::boost)
+target_link_libraries(recoverdyn_runtime PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+                      SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+if(RECOVERDYN_WITH_GENERATOR)
+  target_link_libraries(recoverdyn_symbolic PUBLIC PkgConfig::GINAC)
+  target_link_libraries(recoverdyn_description PUBLIC PkgConfig::URDFDOM fmt::fmt)
+  target_link_libraries(recoverdyn_analysis PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+  target_link_libraries(recoverdyn_codegen PUBLIC fmt::fmt Eigen3::Eigen)
+  target_link_libraries(recoverdyn_cli PUBLIC CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+
+  # Every generator layer at once, for tests, benchmarks and fuzz harnesses.
+  add_library(recoverdyn_generator INTERFACE)
+  target_link_libraries(recoverdyn_generator INTERFACE recoverdyn_cli)
 
   add_executable(recoverdyn generator/cli/main.cpp)
-  target_link_libraries(recoverdyn PRIVATE recoverdyn_generator recoverdyn_runtime CLI11::CLI11)
+  target_link_libraries(recoverdyn PRIVATE recoverdyn_cli recoverdyn_robots)  # robots: their objects
   target_compile_options(recoverdyn PRIVATE ${RECOVERDYN_WARNINGS})
   set_target_properties(recoverdyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
-
-# ---------------------------------------------------------------- runtime
-file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
-file(GLOB_RECURSE GENERATED_SOURCES CONFIGURE_DEPENDS generated/*.cpp)
-add_library(recoverdyn_runtime STATIC ${RUNTIME_SOURCES} ${GENERATED_SOURCES})
-target_include_directories(recoverdyn_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(recoverdyn_runtime PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp Boost::boost)
-# Stiff integration (issue 6): SUNDIALS CVODE BDF with the dense direct solver (libsundials-dev).
-find_package(SUNDIALS 6 REQUIRED CONFIG)
-target_link_libraries(recoverdyn_runtime PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-                      SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
-target_compile_options(recoverdyn_runtime PRIVATE ${RECOVERDYN_WARNINGS})
 
 include(cmake/RecoverdynAddRobot.cmake OPTIONAL)
 
@@ -105,7 +140,7 @@ if(RECOVERDYN_BUILD_TESTS)
     set(target recoverdyn_${area}_tests)
     add_executable(${target} ${AREA_SOURCES} $<TARGET_OBJECTS:recoverdyn_test_main>)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${target} PRIVATE Catch2::Catch2 recoverdyn_runtime)
+    target_link_libraries(${target} PRIVATE Catch2::Catch2 recoverdyn_robots recoverdyn_runtime)
     if(RECOVERDYN_WITH_GENERATOR)
       target_link_libraries(${target} PRIVATE recoverdyn_generator)
     endif()

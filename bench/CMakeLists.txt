@@ -1,4 +1,4 @@
-# Benchmarks (issue 7): recoverdyn's generated kernels against MuJoCo, DART and KDL on the same
+# Benchmarks: recoverdyn's generated kernels against MuJoCo, DART and KDL on the same
 # robots, states and machine, in one process (bench/kernel_bench.cpp), and the generator's wall
 # time / peak memory against SymPy (scripts/run_benchmarks.sh, bench/sympy/). Google Benchmark.
 find_package(benchmark REQUIRED)
@@ -22,7 +22,7 @@ target_include_directories(recoverdyn_kernel_bench PRIVATE ${PROJECT_SOURCE_DIR}
 target_include_directories(recoverdyn_kernel_bench SYSTEM PRIVATE
   ${RECOVERDYN_BENCH_MUJOCO_INCLUDE_DIR} ${RECOVERDYN_BENCH_DART_INCLUDE_DIR} ${RECOVERDYN_BENCH_KDL_INCLUDE_DIR})
 # MuJoCo: linked directly (Debian's mujoco::mujoco target points at a missing qhull include).
-target_link_libraries(recoverdyn_kernel_bench PRIVATE recoverdyn_generator recoverdyn_runtime benchmark::benchmark
+target_link_libraries(recoverdyn_kernel_bench PRIVATE recoverdyn_generator recoverdyn_robots recoverdyn_runtime benchmark::benchmark
   ${RECOVERDYN_BENCH_MUJOCO_LIBRARY} ${RECOVERDYN_BENCH_DART_LIBRARY} ${RECOVERDYN_BENCH_KDL_LIBRARY}
   fmt::fmt Eigen3::Eigen)
 target_compile_definitions(recoverdyn_kernel_bench PRIVATE RECOVERDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

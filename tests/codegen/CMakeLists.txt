@@ -1,4 +1,4 @@
-# Code generation tests (issue 4): the committed generated kernels against the symbolic model,
+# Code generation tests: the committed generated kernels against the symbolic model,
 # the paper 1 controller kernels, byte-for-byte regeneration through the CLI, strict-warning
 # compilation of the emitted code with g++ and clang++, and the examples/ application built
 # through recoverdyn_add_robot in a scratch directory.
@@ -9,7 +9,7 @@ endif()
 file(GLOB CODEGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${PROJECT_SOURCE_DIR}/tests/support/*.cpp)
 add_executable(recoverdyn_codegen_tests ${CODEGEN_TEST_SOURCES} $<TARGET_OBJECTS:recoverdyn_test_main>)
 target_include_directories(recoverdyn_codegen_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(recoverdyn_codegen_tests PRIVATE Catch2::Catch2 recoverdyn_runtime recoverdyn_generator)
+target_link_libraries(recoverdyn_codegen_tests PRIVATE Catch2::Catch2 recoverdyn_generator recoverdyn_robots recoverdyn_runtime)
 target_compile_definitions(recoverdyn_codegen_tests PRIVATE
   RECOVERDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RECOVERDYN_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -1,4 +1,4 @@
-# tests/inputs: URDF / DH / overlay readers and fault handling (issue 8). Like the generic test
+# tests/inputs: URDF / DH / overlay readers and fault handling. Like the generic test
 # areas, plus the reader entry points shared with the libFuzzer harnesses (fuzz/) and the
 # hand-written kernels of tests/runtime, so that scenarios replay without generated code.
 if(NOT RECOVERDYN_WITH_GENERATOR)
@@ -11,7 +11,7 @@ add_executable(${target} ${INPUTS_TEST_SOURCES}
   ${PROJECT_SOURCE_DIR}/tests/runtime/hand_kernels.cpp
   $<TARGET_OBJECTS:recoverdyn_test_main>)
 target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(${target} PRIVATE Catch2::Catch2 recoverdyn_generator recoverdyn_runtime)
+target_link_libraries(${target} PRIVATE Catch2::Catch2 recoverdyn_generator recoverdyn_robots recoverdyn_runtime)
 target_compile_definitions(${target} PRIVATE
   RECOVERDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RECOVERDYN_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -1,4 +1,4 @@
-# Cross-validation of recoverdyn's dynamics against independent engines (issue 7): MuJoCo, DART
+# Cross-validation of recoverdyn's dynamics against independent engines: MuJoCo, DART
 # and KDL models are built in code from the same robot descriptions and compared at random
 # states. A peer that is not installed is reported, never silently dropped: a configure-time
 # warning, a ctest entry that shows as "Skipped", and a Catch2 test case that WARNs "SKIPPED".
@@ -19,7 +19,7 @@ add_executable(${target}
   ${dir}/support/check_agreement.cpp
   $<TARGET_OBJECTS:recoverdyn_test_main>)
 target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(${target} PRIVATE Catch2::Catch2 recoverdyn_generator recoverdyn_runtime fmt::fmt Eigen3::Eigen)
+target_link_libraries(${target} PRIVATE Catch2::Catch2 recoverdyn_generator recoverdyn_robots recoverdyn_runtime fmt::fmt Eigen3::Eigen)
 target_compile_definitions(${target} PRIVATE
   RECOVERDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RECOVERDYN_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -1,0 +1,115 @@
+# cmake -DROOT=<tree> -DTABLE=<layer table> [-DSTAMP=<file>] -P CheckLayers.cmake
+#
+# The include check of the layer table (RecoverdynLayers.cmake): every #include "..." in a file
+# of a layer must name a file of that layer or of a layer it uses, directly or transitively.
+# An include is resolved as the compiler does for quotes: next to the including file first, then
+# from the project root; the path then decides the layer (longest matching directory). Also
+# reported: a file under a layer's top directory (generator/, runtime/, ...) that is in no layer,
+# and an include of an existing project file outside every layer (tests/, fuzz/, ...).
+# Each violation is printed as "file:line: reason"; any violation fails (exit status 1).
+# On success the STAMP file is touched (the build's record that the check passed).
+cmake_minimum_required(VERSION 3.20)
+if(NOT ROOT OR NOT TABLE)
+  message(FATAL_ERROR "usage: cmake -DROOT=<tree> -DTABLE=<layer table> [-DSTAMP=<file>] -P CheckLayers.cmake")
+endif()
+get_filename_component(ROOT "${ROOT}" ABSOLUTE)
+include("${TABLE}")
+
+# allowed_<layer>: the layer itself and everything it uses, transitively (the table is ordered:
+# a layer uses only layers declared before it).
+set(dirs_by_length)
+set(top_dirs)
+foreach(layer ${RECOVERDYN_LAYERS})
+  set(allowed_${layer} ${layer})
+  foreach(use ${RECOVERDYN_LAYER_${layer}_USES})
+    list(APPEND allowed_${layer} ${allowed_${use}})
+  endforeach()
+  list(REMOVE_DUPLICATES allowed_${layer})
+  foreach(dir ${RECOVERDYN_LAYER_${layer}_DIRS})
+    set(layer_of_dir_${dir} ${layer})
+    list(APPEND dirs_by_length ${dir})
+    string(REGEX REPLACE "/.*" "" top "${dir}")
+    list(APPEND top_dirs ${top})
+  endforeach()
+endforeach()
+list(REMOVE_DUPLICATES top_dirs)
+# Longest directory first, so generator/cli wins over a hypothetical generator.
+list(SORT dirs_by_length COMPARE STRING ORDER DESCENDING)
+
+# layer_of(<out> <root-relative path>): the layer holding the path, or "" for none.
+function(layer_of out path)
+  foreach(dir ${dirs_by_length})
+    string(LENGTH "${dir}/" n)
+    string(SUBSTRING "${path}" 0 ${n} head)
+    if(head STREQUAL "${dir}/")
+      set(${out} ${layer_of_dir_${dir}} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  set(${out} "" PARENT_SCOPE)
+endfunction()
+
+# line_of(<out> <file> <text>): 1-based line of the first occurrence of a line's text.
+function(line_of out file text)
+  file(READ "${file}" content)
+  string(FIND "${content}" "${text}" at)
+  string(SUBSTRING "${content}" 0 ${at} before)
+  string(REGEX MATCHALL "\n" newlines "${before}")
+  list(LENGTH newlines n)
+  math(EXPR n "${n} + 1")
+  set(${out} ${n} PARENT_SCOPE)
+endfunction()
+
+set(violations 0)
+set(checked 0)
+foreach(top ${top_dirs})
+  set(patterns)
+  foreach(extension ${RECOVERDYN_LAYER_EXTENSIONS})
+    list(APPEND patterns "${ROOT}/${top}/*.${extension}")
+  endforeach()
+  file(GLOB_RECURSE files RELATIVE "${ROOT}" ${patterns})
+  list(SORT files)
+  foreach(file ${files})
+    layer_of(layer "${file}")
+    if(NOT layer)
+      message("${file}:1: belongs to no layer (add its directory to the recoverdyn_layer() table)")
+      math(EXPR violations "${violations} + 1")
+      continue()
+    endif()
+    math(EXPR checked "${checked} + 1")
+    get_filename_component(file_dir "${ROOT}/${file}" DIRECTORY)
+    file(STRINGS "${ROOT}/${file}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"[^\"]+\"")
+    foreach(line ${includes})
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\".*$" "\\1" included "${line}")
+      # Quote includes: the including file's directory first, then the project root.
+      get_filename_component(next_to "${included}" ABSOLUTE BASE_DIR "${file_dir}")
+      if(EXISTS "${next_to}")
+        file(RELATIVE_PATH target "${ROOT}" "${next_to}")
+      else()
+        set(target "${included}")
+      endif()
+      layer_of(target_layer "${target}")
+      if(target_layer)
+        if(NOT target_layer IN_LIST allowed_${layer})
+          line_of(n "${ROOT}/${file}" "${line}")
+          string(REPLACE ";" ", " may "${allowed_${layer}}")
+          message("${file}:${n}: the ${layer} layer includes ${target} of the ${target_layer} layer "
+                  "(${layer} may include: ${may})")
+          math(EXPR violations "${violations} + 1")
+        endif()
+      elseif(EXISTS "${ROOT}/${target}" AND NOT target MATCHES "^\\.\\./")
+        line_of(n "${ROOT}/${file}" "${line}")
+        message("${file}:${n}: the ${layer} layer includes ${target}, which is in no layer")
+        math(EXPR violations "${violations} + 1")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+if(violations GREATER 0)
+  message(FATAL_ERROR "layer check: ${violations} include(s) against the layer table (CMakeLists.txt, recoverdyn_layer())")
+endif()
+message(STATUS "layer check: ${checked} files, every include points to its own layer or one below it")
+if(STAMP)
+  file(TOUCH "${STAMP}")
+endif()

@@ -1,0 +1,1 @@
+// Layer-check fixture: a file outside every layer.
