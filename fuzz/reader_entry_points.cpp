@@ -1,10 +1,9 @@
 #include "fuzz/reader_entry_points.hpp"
 
-#include "generator/cli/cli_common.hpp"
-#include "generator/description/description_error.hpp"
 #include "generator/description/description_reader.hpp"
 #include "generator/description/urdf_reader.hpp"
 #include "runtime/scenario/scenario.hpp"
+#include "support/input_error.hpp"
 #include "tests/runtime/hand_kernels.hpp"
 
 namespace recoverdyn::fuzz {
@@ -18,11 +17,7 @@ ReaderVerdict verdict_of(Read read) {
   try {
     read();
     return ReaderVerdict::accepted;
-  } catch (const DescriptionError&) {
-    return ReaderVerdict::rejected;
-  } catch (const runtime::ScenarioError&) {
-    return ReaderVerdict::rejected;
-  } catch (const cli::UsageError&) {
+  } catch (const InputError&) {  // DescriptionError, ScenarioError, UsageError, ...
     return ReaderVerdict::rejected;
   } catch (const std::exception& e) {
     last_message = e.what();

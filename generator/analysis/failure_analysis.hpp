@@ -5,6 +5,7 @@
 // sacrifice, the paper equations each verdict rests on and the method that decided it.
 #pragma once
 
+#include "generator/analysis/analysis_error.hpp"
 #include "generator/analysis/analysis_model.hpp"
 #include "generator/analysis/coupling.hpp"
 #include "generator/analysis/ignorability.hpp"
@@ -16,12 +17,6 @@
 #include <vector>
 
 namespace recoverdyn::analysis {
-
-// A failure request that makes no sense for this robot (unknown name, a base coordinate of a
-// fixed or free-floating base, a coordinate named twice): exit status 2 in the CLI.
-struct AnalysisInputError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
 
 struct FailureAnalysis {
   std::vector<int> failed, working, passive;  // coordinate indices

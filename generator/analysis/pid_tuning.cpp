@@ -1,9 +1,10 @@
 #include "generator/analysis/pid_tuning.hpp"
 
+#include "generator/analysis/analysis_error.hpp"
+
 #include "generator/dynamics/numeric_evaluation.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace recoverdyn {
 
@@ -17,13 +18,13 @@ double value(const Parameter& p, const RobotDescription& robot) {
 
 std::vector<JointGains> tune_motor_pid(const SymbolicDynamics& d, const PidTuningOptions& o) {
   const RobotDescription& robot = *d.robot;
-  if (!robot.flexible()) throw std::invalid_argument("tune needs a robot with motors on its joints (flexible joints)");
-  if (!(o.w > 0) || !(o.a_over_w >= 5)) throw std::invalid_argument("tune: need w > 0 and a >= 5 w (eq. 37)");
+  if (!robot.flexible()) throw analysis::AnalysisInputError("the motor PID tuning needs a robot with motors on its joints (flexible joints)");
+  if (!(o.w > 0) || !(o.a_over_w >= 5)) throw analysis::AnalysisInputError("the poles need w > 0 and a >= 5 w (eq. 37)");
   const std::size_t n = robot.links.size();
   const std::size_t offset = d.dof() - 2 * n;
   std::vector<double> q(d.dof(), 0.0), qd(d.dof(), 0.0);
   if (!o.q.empty()) {
-    if (o.q.size() != n) throw std::invalid_argument("tune: --q needs one angle per joint");
+    if (o.q.size() != n) throw analysis::AnalysisInputError("the configuration q needs one angle per joint (" + std::to_string(n) + ")");
     for (std::size_t i = 0; i < n; ++i) q[offset + i] = q[offset + n + i] = o.q[i];  // theta_m = q
   }
   DynamicsEvaluator evaluator(d);
@@ -45,7 +46,7 @@ std::vector<JointGains> tune_motor_pid(const SymbolicDynamics& d, const PidTunin
     } else if (o.inertia == "chain") {
       g.link_inertia = values.H[offset + i][offset + i];
     } else {
-      throw std::invalid_argument("tune: --inertia is 'chain' or 'link'");
+      throw analysis::AnalysisInputError("the link inertia is 'chain' or 'link', not '" + o.inertia + "'");
     }
     double rotor = g.gear_ratio * g.gear_ratio * g.rotor_inertia;
     g.effective_inertia = rotor + g.link_inertia;                                              // (36b)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "generator/description/robot_description.hpp"
+#include "support/input_error.hpp"
 
 #include <CLI/CLI.hpp>
 #include <ginac/ginac.h>
@@ -15,9 +16,10 @@
 
 namespace recoverdyn::cli {
 
-// A user-input error found by the CLI itself: printed as "recoverdyn: <what>", exit status 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// A user-input error found by the CLI itself (an option's value, a file it cannot write):
+// printed as "recoverdyn: <what>", exit status 2 like every InputError.
+struct UsageError : InputError {
+  using InputError::InputError;
 };
 
 // --set name=value[,name=value...] (values exact, as in descriptions).

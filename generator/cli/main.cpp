@@ -2,7 +2,7 @@
 // for space manipulators. Each subcommand lives in its own *_command.cpp.
 #include "generator/cli/cli_common.hpp"
 #include "generator/cli/deterministic_process.hpp"
-#include "generator/description/description_error.hpp"
+#include "support/input_error.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -30,15 +30,11 @@ int main(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  // The exit status follows the error's type: any InputError (a description, a scenario, an
+  // option, an analysis request: the user's to fix) is 2, anything else is a bug, 1.
   try {
     return run ? run() : 0;
-  } catch (const DescriptionError& e) {
-    std::cerr << "recoverdyn: " << e.what() << "\n";
-    return 2;
-  } catch (const cli::UsageError& e) {
-    std::cerr << "recoverdyn: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     std::cerr << "recoverdyn: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

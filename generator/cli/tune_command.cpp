@@ -1,5 +1,6 @@
 // recoverdyn tune ROBOT.yaml [--w 0.1] [--a-over-w 5] [--q ...] [--json]: model-based gains of the
 // motor-side PID of paper 2 (eqs. 34-39), compared with the paper's gains (40) for its robot.
+#include "generator/analysis/analysis_error.hpp"
 #include "generator/analysis/pid_tuning.hpp"
 #include "generator/cli/cli_common.hpp"
 #include "generator/description/description_reader.hpp"
@@ -30,8 +31,8 @@ int run_tune(TuneOptions o) {
   std::vector<JointGains> gains;
   try {
     gains = tune_motor_pid(d, o.pid);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+  } catch (const analysis::AnalysisInputError& e) {
+    throw UsageError(std::string("tune: ") + e.what());  // the command's context for the library's reason
   }
   if (o.json) {
     nlohmann::json j;

@@ -1,25 +1,14 @@
-// Errors in user input (robot descriptions, command-line values): they carry the file, line and
-// field so that the CLI can print "file:line: field: reason" and exit with status 2.
+// Errors in a robot description (YAML, URDF, overlay): "file:line: field: reason". A user-input
+// error (support/input_error.hpp): the CLI prints it and exits with status 2.
 #pragma once
 
-#include <stdexcept>
-#include <string>
+#include "support/input_error.hpp"
 
 namespace recoverdyn {
 
-class DescriptionError : public std::runtime_error {
+class DescriptionError : public InputError {
  public:
-  DescriptionError(std::string file, int line, std::string field, std::string reason);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  const std::string& field() const { return field_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string file_;
-  int line_;
-  std::string field_;
-  std::string reason_;
+  using InputError::InputError;
 };
 
 }  // namespace recoverdyn

@@ -5,6 +5,7 @@
 #include "generator/description/exact_number.hpp"
 #include "generator/description/overlay.hpp"
 #include "generator/description/urdf_reader.hpp"
+#include "support/yaml/field_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -18,34 +19,25 @@ namespace {
 
 using GiNaC::ex;
 using GiNaC::numeric;
+using yaml::line_of;
 
-class Reader {
+class Reader : public yaml::FieldReader {
  public:
-  Reader(std::string file) : file_(std::move(file)) {}
+  explicit Reader(std::string file) : FieldReader(std::move(file)) {}
 
-  RobotDescription read(const std::string& text);
+  RobotDescription read(const std::string& text) { return read_root(parse(text)); }
   RobotDescription read_root(const YAML::Node& root);
 
+  void raise(int line, const std::string& field, const std::string& reason) const override {
+    throw DescriptionError(file(), line, field, reason);
+  }
+
  private:
-  std::string file_;
   RobotDescription robot_;
   std::vector<Parameter> planar_r_;  // r_i of each planar link, for the next joint's placement
   std::optional<DhConvention> dh_convention_;  // links given as a DH table (dh_parameters.hpp)
   std::vector<DhRow> dh_rows_;
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& why) const {
-    int line = node.IsDefined() ? static_cast<int>(node.Mark().line) + 1 : 0;
-    throw DescriptionError(file_, line, field, why);
-  }
-  [[noreturn]] void fail_line(int line, const std::string& field, const std::string& why) const {
-    throw DescriptionError(file_, line, field, why);
-  }
-  static int line_of(const YAML::Node& node) {
-    return node.IsDefined() && node.Mark().line >= 0 ? static_cast<int>(node.Mark().line) + 1 : 0;
-  }
-
-  void check_keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) const;
-  YAML::Node require(const YAML::Node& map, const std::string& where, const std::string& key) const;
   void collect_symbols(const YAML::Node& node, const std::string& where);
   ex number(const YAML::Node& node, const std::string& field) const;
   Parameter parameter(const YAML::Node& node, const std::string& field) const;
@@ -69,25 +61,6 @@ class Reader {
   void apply_dh_table();
 };
 
-
-void Reader::check_keys(const YAML::Node& map, const std::string& where,
-                        const std::set<std::string>& allowed) const {
-  if (!map.IsMap()) fail(map, where, "expected a mapping (key: value pairs)");
-  for (const auto& kv : map) {
-    std::string key = kv.first.as<std::string>();
-    if (!allowed.count(key)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(kv.first, where.empty() ? key : where + "." + key, "unknown key '" + key + "' (expected one of: " + list + ")");
-    }
-  }
-}
-
-YAML::Node Reader::require(const YAML::Node& map, const std::string& where, const std::string& key) const {
-  YAML::Node n = map[key];
-  if (!n.IsDefined() || n.IsNull()) fail(map, where.empty() ? key : where + "." + key, "missing required field '" + key + "'");
-  return n;
-}
 
 std::string Reader::identifier(const YAML::Node& node, const std::string& field) const {
   if (!node.IsScalar()) fail(node, field, "expected a name");
@@ -125,7 +98,7 @@ void Reader::collect_symbols(const YAML::Node& node, const std::string& where) {
       robot_.symbol_order.push_back(name);
       return;
     }
-    for (const auto& kv : node) collect_symbols(kv.second, where.empty() ? kv.first.as<std::string>() : where + "." + kv.first.as<std::string>());
+    for (const auto& kv : node) collect_symbols(kv.second, yaml::field_path(where, key_name(kv.first, where)));
   } else if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) collect_symbols(node[i], where + "[" + std::to_string(i) + "]");
   }
@@ -147,7 +120,10 @@ Vector3P Reader::vector3(const YAML::Node& node, const std::string& field, bool 
   Vector3P v;
   for (std::size_t i = 0; i < 3; ++i) {
     v[i] = parameter(node[i], field + "[" + std::to_string(i) + "]");
-    if (angles && !v[i].symbol) v[i] = constant(snap_angle_to_pi_multiple(v[i].value));
+    if (!angles) continue;
+    // Rotations are built exactly from numeric angles (generator/symbolic/rotation.hpp), as in DH rows.
+    if (v[i].symbol) fail(node[i], field + "[" + std::to_string(i) + "]", "rotation angles must be numbers, not design symbols");
+    v[i] = constant(snap_angle_to_pi_multiple(v[i].value));
   }
   return v;
 }
@@ -220,7 +196,7 @@ void Reader::read_base(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) fail(node, "base", "missing required field 'base'");
   if (planar) check_keys(node, "base", {"mode", "m", "I", "r0", "l0", "actuated"});
   else check_keys(node, "base", {"mode", "mass", "inertia", "actuated"});
-  std::string mode = require(node, "base", "mode").as<std::string>();
+  std::string mode = scalar(require(node, "base", "mode"), "base.mode");
   if (mode == "fixed" || mode == "free-flying") robot_.base.mode = BaseMode::fixed;
   else if (mode == "floating") robot_.base.mode = BaseMode::floating;
   else if (mode == "free-floating") robot_.base.mode = BaseMode::free_floating;
@@ -258,7 +234,10 @@ void Reader::read_base(const YAML::Node& node) {
     std::set<std::string> names = planar ? std::set<std::string>{"x0", "y0", "theta0"}
                                          : std::set<std::string>{"x0", "y0", "z0", "rx0", "ry0", "rz0"};
     check_keys(act, "base.actuated", names);
-    for (const auto& kv : act) robot_.base.actuated[kv.first.as<std::string>()] = kv.second.as<bool>();
+    for (const auto& kv : act) {
+      const std::string name = key_name(kv.first, "base.actuated");
+      robot_.base.actuated[name] = boolean(kv.second, "base.actuated." + name);
+    }
   }
 }
 
@@ -423,7 +402,7 @@ void Reader::read_links(const YAML::Node& links) {
       else check_keys(joint, f + ".joint", {"name", "type", "xyz", "rpy", "axis"});
       link.joint_name = joint["name"].IsDefined() ? identifier(joint["name"], f + ".joint.name") : "q" + std::to_string(i + 1);
       if (joint["type"].IsDefined()) {
-        std::string t = joint["type"].as<std::string>();
+        std::string t = scalar(joint["type"], f + ".joint.type");
         if (t == "revolute" || t == "continuous") link.joint_type = JointType::revolute;
         else if (t == "prismatic") link.joint_type = JointType::prismatic;
         else fail(joint["type"], f + ".joint.type", "unknown joint type '" + t + "' (expected revolute or prismatic)");
@@ -460,7 +439,7 @@ void Reader::read_links(const YAML::Node& links) {
         link.placement.xyz[0] = Parameter{l_prev.value + r_prev.value, std::nullopt, l_prev.expr + r_prev.expr};
       }
       planar_r_.push_back(r);
-      if (node["actuated"].IsDefined()) link.actuated = node["actuated"].as<bool>();
+      if (node["actuated"].IsDefined()) link.actuated = boolean(node["actuated"], f + ".actuated");
       read_drive_and_load(node, f, link);
       robot_.links.push_back(link);
       continue;
@@ -487,28 +466,18 @@ void Reader::read_links(const YAML::Node& links) {
     for (int k = 0; k < 6; ++k) in.inertia[k] = parameter(inertia[k], f + ".inertia[" + std::to_string(k) + "]");
     check_spatial_inertia(in.inertia, inertia, f + ".inertia");
     }
-    if (node["actuated"].IsDefined()) link.actuated = node["actuated"].as<bool>();
+    if (node["actuated"].IsDefined()) link.actuated = boolean(node["actuated"], f + ".actuated");
     robot_.links.push_back(link);
   }
-}
-
-RobotDescription Reader::read(const std::string& text) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    fail_line(e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
-  }
-  return read_root(root);
 }
 
 RobotDescription Reader::read_root(const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) fail_line(0, "", "the file is empty");
   check_keys(root, "", {"robot", "description", "geometry", "base", "mount", "links", "gravity", "end_effector", "motor_model", "dh_convention"});
-  robot_.source_file = file_;
+  robot_.source_file = file();
   robot_.name = identifier(require(root, "", "robot"), "robot");
-  if (root["description"].IsDefined()) robot_.description = root["description"].as<std::string>();
-  std::string geometry = require(root, "", "geometry").as<std::string>();
+  if (root["description"].IsDefined()) robot_.description = scalar(root["description"], "description");
+  std::string geometry = scalar(require(root, "", "geometry"), "geometry");
   if (geometry == "planar") robot_.geometry = Geometry::planar;
   else if (geometry == "spatial") robot_.geometry = Geometry::spatial;
   else fail(root["geometry"], "geometry", "unknown geometry '" + geometry + "' (expected planar or spatial)");
@@ -533,7 +502,7 @@ RobotDescription Reader::read_root(const YAML::Node& root) {
       fail_line(robot_.links[i].line, "links[" + std::to_string(i) + "].motor",
                 "either every joint has a motor (flexible joints) or none has");
   if (YAML::Node mm = root["motor_model"]; mm.IsDefined()) {
-    std::string v = mm.as<std::string>();
+    std::string v = scalar(mm, "motor_model");
     if (v == "complete") robot_.motor_model = MotorModel::complete;
     else if (v == "reduced") robot_.motor_model = MotorModel::reduced;
     else fail(mm, "motor_model", "unknown motor model '" + v + "' (expected complete or reduced)");
@@ -580,21 +549,13 @@ RobotDescription Reader::read_root(const YAML::Node& root) {
 RobotDescription parse_robot_description(const std::string& yaml_text, const std::string& file_name) {
   // An overlay (a YAML file with a top-level `urdf:` key) completes a URDF (overlay.hpp).
   if (is_urdf_overlay(yaml_text)) return read_urdf_with_overlay_text(yaml_text, file_name);
-  try {
-    return Reader(file_name).read(yaml_text);
-  } catch (const YAML::Exception& e) {
-    // A value of the wrong YAML type where the reader converts (as<std::string>() of a list, a
-    // flag that is not a boolean): user input, reported like every other description error.
-    throw DescriptionError(file_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected value: " + e.msg);
-  }
+  Reader reader(file_name);
+  return reader.guarded([&] { return reader.read(yaml_text); });
 }
 
 RobotDescription parse_robot_description_node(const YAML::Node& root, const std::string& file_name) {
-  try {
-    return Reader(file_name).read_root(root);
-  } catch (const YAML::Exception& e) {
-    throw DescriptionError(file_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "unexpected value: " + e.msg);
-  }
+  Reader reader(file_name);
+  return reader.guarded([&] { return reader.read_root(root); });
 }
 
 RobotDescription read_robot_description(const std::string& path) {

@@ -1,5 +1,6 @@
 #include "generator/description/urdf_writer.hpp"
 
+#include "generator/description/description_error.hpp"
 #include "generator/description/exact_text.hpp"
 
 #include <fmt/format.h>
@@ -94,7 +95,7 @@ bool identity_placement(const JointPlacement& p) {
 
 UrdfExport Writer::run(const std::string& urdf_file_name) {
   if (robot_.geometry != Geometry::spatial)
-    throw std::invalid_argument("export --urdf: only spatial descriptions can be written as URDF (this one is planar)");
+    throw DescriptionError(robot_.source_file, 0, "geometry", "only spatial descriptions can be written as URDF (this one is planar)");
   bool moving = robot_.base.mode != BaseMode::fixed;
   std::string base_link = robot_.name + "_base";
   std::string urdf = "<?xml version=\"1.0\"?>\n";

@@ -26,7 +26,7 @@ DynamicsEvaluator::DynamicsEvaluator(const SymbolicDynamics& dynamics, const std
     parameter_values_.push_back(ex_to<numeric>(v.evalf()).to_double());
   }
   for (const auto& [name, value] : overrides)
-    if (!dynamics.robot->symbols.count(name)) throw std::invalid_argument("unknown symbol '" + name + "' in --set");
+    if (!dynamics.robot->symbols.count(name)) throw std::invalid_argument("DynamicsEvaluator: an override names the unknown symbol '" + name + "'");
   std::vector<ex> outputs;
   for (unsigned i = 0; i < n_; ++i)
     for (unsigned j = 0; j < n_; ++j) outputs.push_back(dynamics.inertia(i, j));

@@ -1,5 +1,7 @@
 #include "runtime/scenario/scenario.hpp"
 
+#include "support/yaml/field_reader.hpp"
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -14,14 +16,6 @@ namespace recoverdyn::runtime {
 
 namespace {
 
-std::string format_message(const std::string& file, int line, const std::string& field, const std::string& reason) {
-  std::string out = file.empty() ? std::string("<input>") : file;
-  if (line > 0) out += ":" + std::to_string(line);
-  out += ": ";
-  if (!field.empty()) out += field + ": ";
-  return out + reason;
-}
-
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -32,48 +26,20 @@ std::string strip(const std::string& s, const std::string& suffix) {
   return ends_with(s, suffix) ? s.substr(0, s.size() - suffix.size()) : s;
 }
 
-class Reader {
+class Reader : public yaml::FieldReader {
  public:
-  Reader(std::string file, KernelLookup lookup) : file_(std::move(file)), lookup_(std::move(lookup)) {}
+  Reader(std::string file, KernelLookup lookup) : FieldReader(std::move(file)), lookup_(std::move(lookup)) {}
   Scenario read(const std::string& source);
 
+  void raise(int line, const std::string& field, const std::string& reason) const override {
+    throw ScenarioError(file(), line, field, reason);
+  }
+
  private:
-  std::string file_;
   KernelLookup lookup_;
   Scenario s_;
   std::unique_ptr<RobotModel> model_;
 
-  static int line_of(const YAML::Node& node) {
-    return node.IsDefined() && node.Mark().line >= 0 ? static_cast<int>(node.Mark().line) + 1 : 0;
-  }
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field, const std::string& why) const {
-    throw ScenarioError(file_, line_of(node), field, why);
-  }
-  // A mapping key as text. YAML allows complex keys ("? [a, b]: 1", "? {k: v}"), on which
-  // as<std::string>() throws YAML::BadConversion, an internal error (fuzz finding,
-  // tests/data/fuzz/scenario/complex_mapping_key.yaml).
-  std::string key_name(const YAML::Node& key, const std::string& where) const {
-    if (!key.IsScalar()) fail(key, where, "expected a plain name as the key, not a sequence, mapping or null");
-    return key.Scalar();
-  }
-  void check_keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& allowed) const {
-    if (!map.IsMap()) fail(map, where, "expected a mapping (key: value pairs)");
-    for (const auto& kv : map) {
-      std::string key = key_name(kv.first, where);
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, where.empty() ? key : where + "." + key,
-             "unknown key '" + key + "' (expected one of: " + list + ")");
-      }
-    }
-  }
-  YAML::Node require(const YAML::Node& map, const std::string& where, const std::string& key) const {
-    YAML::Node n = map[key];
-    if (!n.IsDefined() || n.IsNull())
-      fail(map, where.empty() ? key : where + "." + key, "missing required field '" + key + "'");
-    return n;
-  }
   double number(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) fail(node, field, "expected a number");
     const std::string text = node.Scalar();
@@ -98,10 +64,7 @@ class Reader {
     if (v < 0) fail(node, field, fmt::format("must not be negative (got {})", node.Scalar()));
     return v;
   }
-  std::string text(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a text value");
-    return node.Scalar();
-  }
+  std::string text(const YAML::Node& node, const std::string& field) const { return scalar(node, field); }
   // A value keyed `name` (radians / metres) or `name_deg` (degrees); the key decides.
   double angle_value(const std::string& key, const YAML::Node& node, const std::string& field) const {
     double v = number(node, field);
@@ -136,18 +99,13 @@ class Reader {
 };
 
 Scenario Reader::read(const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(source);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file_, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = parse(source);
   if (!root.IsMap()) fail(root, "", "a scenario is a YAML mapping (scenario:, robot:, controller:, ...)");
   check_keys(root, "", {"scenario", "description", "robot", "failed_joints", "controller", "initial", "duration",
                         "output_period", "integrator"});
-  s_.file = file_;
+  s_.file = file();
   s_.name = root["scenario"].IsDefined() ? text(root["scenario"], "scenario")
-                                         : std::filesystem::path(file_).stem().string();
+                                         : std::filesystem::path(file()).stem().string();
   if (root["description"].IsDefined()) s_.description = text(root["description"], "description");
   read_robot(root);
   read_failed(root);
@@ -168,7 +126,7 @@ void Reader::read_robot(const YAML::Node& root) {
   YAML::Node node = require(root, "", "robot");
   const std::string given = text(node, "robot");
   std::filesystem::path path(given);
-  if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
+  if (path.is_relative()) path = std::filesystem::path(file()).parent_path() / path;
   s_.robot_file = path.lexically_normal().string();
   std::error_code ec;
   if (std::filesystem::exists(s_.robot_file, ec) && !std::filesystem::is_regular_file(s_.robot_file, ec))
@@ -389,10 +347,7 @@ void Reader::read_reference(const YAML::Node& node) {
     if (node["singular_threshold"].IsDefined())
       r.singular_threshold = positive(node["singular_threshold"], where + ".singular_threshold");
     r.theta0 = s_.setup.base_angle0;
-    bool on_path = true;
-    // YAML::convert, not as<bool>(), which throws YAML::BadConversion (an internal error) on "maybe".
-    if (node["start_on_path"].IsDefined() && !YAML::convert<bool>::decode(node["start_on_path"], on_path))
-      fail(node["start_on_path"], where + ".start_on_path", "expected true or false");
+    const bool on_path = !node["start_on_path"].IsDefined() || boolean(node["start_on_path"], where + ".start_on_path");
     if (on_path) {
       // The initial link angles are a guess: Newton puts the end effector on the circle's start.
       FreeFloatingPathReference path(*model_, r.circle, r.theta0, r.path_gain, r.singular_threshold);
@@ -548,15 +503,9 @@ void Reader::read_recovery(const YAML::Node& node) {
 
 }  // namespace
 
-ScenarioError::ScenarioError(std::string file, int line, std::string field, std::string reason)
-    : std::invalid_argument(format_message(file, line, field, reason)),
-      file_(std::move(file)),
-      line_(line),
-      field_(std::move(field)),
-      reason_(std::move(reason)) {}
-
 Scenario parse_scenario(const std::string& text, const std::string& file, const KernelLookup& lookup) {
-  return Reader(file, lookup).read(text);
+  Reader reader(file, lookup);
+  return reader.guarded([&] { return reader.read(text); });
 }
 
 Scenario load_scenario(const std::string& path, const KernelLookup& lookup) {

@@ -10,29 +10,20 @@
 #include "runtime/control/recovery_controller.hpp"
 #include "runtime/model/kernel_table.hpp"
 #include "runtime/simulation/simulator.hpp"
+#include "support/input_error.hpp"
 
 #include <functional>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace recoverdyn::runtime {
 
-// "file:line: field: reason"; derives from std::invalid_argument (user input, exit status 2).
-class ScenarioError : public std::invalid_argument {
+// A scenario the runtime cannot run, at "file:line: field: reason" (a user-input error: exit
+// status 2 in the CLI).
+class ScenarioError : public InputError {
  public:
-  ScenarioError(std::string file, int line, std::string field, std::string reason);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  const std::string& field() const { return field_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string file_;
-  int line_;
-  std::string field_;
-  std::string reason_;
+  using InputError::InputError;
 };
 
 enum class ControlLaw { none, pd, recovery, motor_pid, feedback_linearization };

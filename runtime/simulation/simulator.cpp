@@ -1,5 +1,7 @@
 #include "runtime/simulation/simulator.hpp"
 
+#include "runtime/setup_error.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -61,14 +63,14 @@ Simulator::Simulator(const RobotModel& model, const Controller& controller, Simu
     setup_.base_attitude0.normalize();
   } else if (model_.base() == BaseKind::floating) {
     if (!model_.planar())
-      throw std::invalid_argument("the simulator does not support spatial floating bases (quasi-velocity base "
-                                  "coordinates); use a fixed or free-floating base");
+      throw SetupError("the simulator does not support spatial floating bases (quasi-velocity base "
+                       "coordinates); use a fixed or free-floating base");
     planar_floating_x_ = model_.index_of("x0");
     planar_floating_y_ = model_.index_of("y0");
     planar_floating_theta_ = model_.index_of("theta0");
   } else if (model_.attitude_controlled()) {
     if (!model_.planar())
-      throw std::invalid_argument("the simulator supports planar attitude-controlled bases only (theta0 a coordinate)");
+      throw SetupError("the simulator supports planar attitude-controlled bases only (theta0 a coordinate)");
     attitude_coordinate_ = model_.index_of("theta0");
   }
   stateful_ = dynamic_cast<const StatefulController*>(&controller_);

@@ -66,7 +66,8 @@ using ProgressCallback = std::function<void(double t, double t_end)>;
 
 class Simulator {
  public:
-  // Throws std::invalid_argument for inconsistent setups (sizes, indices, unsupported bases).
+  // Throws std::invalid_argument for inconsistent setups (sizes, indices: the caller's bug) and
+  // SetupError (runtime/setup_error.hpp) for a base the simulator does not support.
   Simulator(const RobotModel& model, const Controller& controller, SimulationSetup setup);
   std::vector<std::string> column_names() const;
   SimulationResult run(const ProgressCallback& progress = {}) const;

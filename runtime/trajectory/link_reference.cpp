@@ -1,5 +1,7 @@
 #include "runtime/trajectory/link_reference.hpp"
 
+#include "runtime/setup_error.hpp"
+
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -34,10 +36,10 @@ FreeFloatingPathReference::FreeFloatingPathReference(const RobotModel& model, Ci
                                                      double path_gain, double singular_threshold)
     : model_(model), path_(std::move(path)), theta0_(theta0), gain_(path_gain), threshold_(singular_threshold) {
   if (!model.free_floating() || !model.planar())
-    throw std::invalid_argument("Cartesian path following needs a planar free-floating robot (paper 2 Example 2)");
+    throw SetupError("Cartesian path following needs a planar free-floating robot (paper 2 Example 2)");
   links_ = model.flexible() ? model.motor_count() : model.dof();
   first_link_ = model.flexible() ? model.first_link_coordinate() : 0;
-  if (links_ < 2) throw std::invalid_argument("Cartesian path following in the plane needs at least two joints");
+  if (links_ < 2) throw SetupError("Cartesian path following in the plane needs at least two joints");
 }
 
 std::string FreeFloatingPathReference::description() const {
