@@ -32,28 +32,28 @@ std::vector<int> resolve(const AnalysisModel& model, const std::vector<std::stri
   for (const auto& c : model.coordinates) known.push_back(c.name);
   static const std::set<std::string> base_names = {"x0", "y0", "z0", "theta0", "rx0", "ry0", "rz0"};
   std::vector<int> out;
-  if (names.empty()) throw AnalysisInputError("--failed: empty list of coordinates");
+  if (names.empty()) throw AnalysisInputError("no failed coordinate named");
   for (const auto& n : names) {
     int k = model.index_of(n);
     if (k < 0) {
       if (base_names.count(n)) {
         const BaseMode mode = model.robot->base.mode;
         if (mode == BaseMode::fixed)
-          throw AnalysisInputError("--failed " + n + ": the base of " + model.robot->name +
+          throw AnalysisInputError("failed coordinate '" + n + "': the base of " + model.robot->name +
                                    " is fixed (held inertially): it has no coordinates and no actuators to fail");
         if (mode == BaseMode::free_floating)
-          throw AnalysisInputError("--failed " + n + ": the base of " + model.robot->name +
+          throw AnalysisInputError("failed coordinate '" + n + "': the base of " + model.robot->name +
                                    " is free-floating: its coordinates are eliminated by momentum conservation "
                                    "(paper 1 eqs. A2-A4) and it has no actuators to fail");
-        throw AnalysisInputError("--failed " + n + ": not a base coordinate of this " +
+        throw AnalysisInputError("failed coordinate '" + n + "': not a base coordinate of this " +
                                  std::string(model.robot->geometry == Geometry::planar ? "planar" : "spatial") +
                                  " floating base (its coordinates: " + joined(known) + ")");
       }
-      throw AnalysisInputError("--failed " + n + ": " + model.robot->name + " has no coordinate '" + n +
+      throw AnalysisInputError("failed coordinate '" + n + "': " + model.robot->name + " has no coordinate '" + n +
                                "' (its coordinates: " + joined(known) + ")");
     }
     if (std::find(out.begin(), out.end(), k) != out.end())
-      throw AnalysisInputError("--failed " + n + ": named twice");
+      throw AnalysisInputError("failed coordinate '" + n + "': named twice");
     out.push_back(k);
   }
   return out;
