@@ -64,7 +64,6 @@ find_package(SUNDIALS 6 REQUIRED CONFIG)
 #   analysis     generator/analysis     dynamics description symbolic
 #   codegen      generator/codegen      dynamics model description symbolic runtime
 #                                       (it emits code against the runtime's kernel catalogue)
-#   compile      generator/compile      codegen and below: robots compiled at run time
 #   cli          generator/cli          every layer  the `recoverdyn` executable
 include(cmake/RecoverdynLayers.cmake)
 recoverdyn_layer(support     DIRS support)
@@ -78,9 +77,8 @@ recoverdyn_layer(model       DIRS generator/model       GENERATOR USES descripti
 recoverdyn_layer(dynamics    DIRS generator/dynamics    GENERATOR USES model description symbolic)
 recoverdyn_layer(analysis    DIRS generator/analysis    GENERATOR USES dynamics description symbolic)
 recoverdyn_layer(codegen     DIRS generator/codegen     GENERATOR USES dynamics model description symbolic runtime)
-recoverdyn_layer(compile     DIRS generator/compile     GENERATOR USES codegen description support runtime)
 recoverdyn_layer(cli         DIRS generator/cli         GENERATOR EXCLUDE "generator/cli/main\\.cpp$"
-                 USES compile analysis codegen dynamics model description symbolic support robots runtime)
+                 USES analysis codegen dynamics model description symbolic support robots runtime)
 recoverdyn_layer_check()
 
 target_link_libraries(recoverdyn_support PUBLIC yaml-cpp)
