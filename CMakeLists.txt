@@ -90,6 +90,9 @@ if(RECOVERDYN_WITH_GENERATOR)
   target_link_libraries(recoverdyn_description PUBLIC PkgConfig::URDFDOM fmt::fmt)
   target_link_libraries(recoverdyn_analysis PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
   target_link_libraries(recoverdyn_codegen PUBLIC fmt::fmt Eigen3::Eigen)
+  # -- Emitted support code: generator/codegen/support/*.inc as string constants (cmake/EmbedText.cmake).
+  include(cmake/EmbedText.cmake)
+  recoverdyn_embed_text(recoverdyn_codegen recoverdyn::codegen::support_text generator/codegen/support)
   target_link_libraries(recoverdyn_cli PUBLIC CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
   # Every generator layer at once, for tests, benchmarks and fuzz harnesses.

@@ -13,6 +13,7 @@
 //   forward_dynamics   qdd for given tau (free-floating: zero base force, joints' accelerations).
 // recoverdyn also runs full_mass_matrix for free-floating robots (the quantity the peers compute).
 #include "bench/bench_peers.hpp"
+#include "generated/registry.hpp"
 #include "generator/description/description_reader.hpp"
 #include "runtime/model/kernel_table.hpp"
 #include "tests/peers/support/peer_robot.hpp"
@@ -93,14 +94,14 @@ void register_recoverdyn(Robot& r) {
   const int n = t->dof;
   benchmark::RegisterBenchmark(("mass_matrix" + suffix).c_str(), [&r, t, n](benchmark::State& st) {
     std::vector<double> H(n * n);
-    run_loop(st, [&](int k) { t->mass_matrix(r.states.q[k].data(), H.data()); benchmark::DoNotOptimize(H.data()); });
+    run_loop(st, [&](int k) { t->mass_matrix(r.states.q[k].data(), H.data(), nullptr); benchmark::DoNotOptimize(H.data()); });
   });
   benchmark::RegisterBenchmark(("bias" + suffix).c_str(), [&r, t, n](benchmark::State& st) {
     std::vector<double> b(n), g(n);
     run_loop(st, [&](int k) {
       const double* q = r.states.q[k].data();
-      t->bias(q, joint_part(r.states, r.states.nu[k]), b.data());
-      if (t->gravity) t->gravity(q, g.data());
+      t->bias(q, joint_part(r.states, r.states.nu[k]), b.data(), nullptr);
+      if (t->gravity) t->gravity(q, g.data(), nullptr);
       benchmark::DoNotOptimize(b.data());
       benchmark::DoNotOptimize(g.data());
     });
@@ -109,7 +110,7 @@ void register_recoverdyn(Robot& r) {
     std::vector<double> tau(n);
     run_loop(st, [&](int k) {
       t->inverse_dynamics(r.states.q[k].data(), joint_part(r.states, r.states.nu[k]), joint_part(r.states, r.states.nud[k]),
-                          tau.data());
+                          tau.data(), nullptr);
       benchmark::DoNotOptimize(tau.data());
     });
   });
@@ -117,7 +118,7 @@ void register_recoverdyn(Robot& r) {
     std::vector<double> qdd(n);
     run_loop(st, [&](int k) {
       benchmark::DoNotOptimize(t->forward_dynamics(r.states.q[k].data(), joint_part(r.states, r.states.nu[k]),
-                                                   joint_part(r.states, r.states.tau[k]), qdd.data()));
+                                                   joint_part(r.states, r.states.tau[k]), qdd.data(), nullptr));
       benchmark::DoNotOptimize(qdd.data());
     });
   });
@@ -125,7 +126,7 @@ void register_recoverdyn(Robot& r) {
     const int m = t->base_twist_dim + n;
     benchmark::RegisterBenchmark(("full_mass_matrix" + suffix).c_str(), [&r, t, m](benchmark::State& st) {
       std::vector<double> H(m * m);
-      run_loop(st, [&](int k) { t->full_mass_matrix(r.states.q[k].data(), H.data()); benchmark::DoNotOptimize(H.data()); });
+      run_loop(st, [&](int k) { t->full_mass_matrix(r.states.q[k].data(), H.data(), nullptr); benchmark::DoNotOptimize(H.data()); });
     });
   }
 }
@@ -167,7 +168,7 @@ void report_agreement(Robot& r) {
   if (r.peer.moving_base()) return;
   const int n = r.kernels->dof;
   std::vector<double> tau(n), peer(n);
-  r.kernels->inverse_dynamics(r.states.q[0].data(), r.states.nu[0].data(), r.states.nud[0].data(), tau.data());
+  r.kernels->inverse_dynamics(r.states.q[0].data(), r.states.nu[0].data(), r.states.nud[0].data(), tau.data(), nullptr);
   for (auto& e : r.engines) {
     e->inverse_dynamics(r.states.q[0].data(), r.states.nu[0].data(), r.states.nud[0].data(), peer.data());
     double worst = 0, scale = 0;
@@ -186,7 +187,7 @@ int main(int argc, char** argv) {
   for (const std::string& name : names) {
     auto r = std::make_unique<Robot>();
     r->name = name;
-    r->kernels = runtime::find_kernels(name);
+    r->kernels = generated::builtin_registry().find(name);
     if (!r->kernels) {
       std::fprintf(stderr, "no generated kernels for %s\n", name.c_str());
       return 1;

@@ -22,7 +22,7 @@ inline constexpr const char* robot_name = "iiwa7_fixed";
 inline constexpr int dof = 7;
 inline constexpr int link_count = 7;
 inline constexpr const char* coordinate_names[dof] = {"q1", "q2", "q3", "q4", "q5", "q6", "q7"};
-inline constexpr double default_singular_threshold = 1e-09;
+inline constexpr double default_singular_threshold = 0.001;
 
 enum class Status { ok = 0, singular = 1 };
 
@@ -115,27 +115,28 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq2 h_q1m / h_q1q2, C~_r = h_r - h_rq2 h_q1 / h_q1q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q2| < singular_threshold.
+// Status::singular (zeros) when |h_q1q2| < singular_threshold sqrt(|h_q1q1 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q2| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q2| < singular_threshold sqrt(|h_q1q1
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -152,27 +153,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq3 h_q1m / h_q1q3, C~_r = h_r - h_rq3 h_q1 / h_q1q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q3| < singular_threshold.
+// Status::singular (zeros) when |h_q1q3| < singular_threshold sqrt(|h_q1q1 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q3| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q3| < singular_threshold sqrt(|h_q1q1
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -189,27 +191,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq4 h_q1m / h_q1q4, C~_r = h_r - h_rq4 h_q1 / h_q1q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q4| < singular_threshold.
+// Status::singular (zeros) when |h_q1q4| < singular_threshold sqrt(|h_q1q1 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q4| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q4| < singular_threshold sqrt(|h_q1q1
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -226,27 +229,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq5 h_q1m / h_q1q5, C~_r = h_r - h_rq5 h_q1 / h_q1q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q5| < singular_threshold.
+// Status::singular (zeros) when |h_q1q5| < singular_threshold sqrt(|h_q1q1 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q5| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q5| < singular_threshold sqrt(|h_q1q1
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -263,27 +267,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q1m / h_q1q6, C~_r = h_r - h_rq6 h_q1 / h_q1q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q6| < singular_threshold.
+// Status::singular (zeros) when |h_q1q6| < singular_threshold sqrt(|h_q1q1 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q6| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q6| < singular_threshold sqrt(|h_q1q1
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -300,27 +305,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q1m / h_q1q7, C~_r = h_r - h_rq7 h_q1 / h_q1q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q7| < singular_threshold.
+// Status::singular (zeros) when |h_q1q7| < singular_threshold sqrt(|h_q1q1 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q7| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q7| < singular_threshold sqrt(|h_q1q1
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q1 through the coupling
@@ -337,27 +343,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq1 h_q2m / h_q2q1, C~_r = h_r - h_rq1 h_q2 / h_q2q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q1| < singular_threshold.
+// Status::singular (zeros) when |h_q2q1| < singular_threshold sqrt(|h_q2q2 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q1| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q1| < singular_threshold sqrt(|h_q2q2
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -374,27 +381,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq3 h_q2m / h_q2q3, C~_r = h_r - h_rq3 h_q2 / h_q2q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q3| < singular_threshold.
+// Status::singular (zeros) when |h_q2q3| < singular_threshold sqrt(|h_q2q2 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q3| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q3| < singular_threshold sqrt(|h_q2q2
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -411,27 +419,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq4 h_q2m / h_q2q4, C~_r = h_r - h_rq4 h_q2 / h_q2q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q4| < singular_threshold.
+// Status::singular (zeros) when |h_q2q4| < singular_threshold sqrt(|h_q2q2 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q4| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q4| < singular_threshold sqrt(|h_q2q2
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -448,27 +457,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq5 h_q2m / h_q2q5, C~_r = h_r - h_rq5 h_q2 / h_q2q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q5| < singular_threshold.
+// Status::singular (zeros) when |h_q2q5| < singular_threshold sqrt(|h_q2q2 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q5| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q5| < singular_threshold sqrt(|h_q2q2
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -485,27 +495,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q2m / h_q2q6, C~_r = h_r - h_rq6 h_q2 / h_q2q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q6| < singular_threshold.
+// Status::singular (zeros) when |h_q2q6| < singular_threshold sqrt(|h_q2q2 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q6| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q6| < singular_threshold sqrt(|h_q2q2
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -522,27 +533,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q2m / h_q2q7, C~_r = h_r - h_rq7 h_q2 / h_q2q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q7| < singular_threshold.
+// Status::singular (zeros) when |h_q2q7| < singular_threshold sqrt(|h_q2q2 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q7| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q7| < singular_threshold sqrt(|h_q2q2
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q2 through the coupling
@@ -559,27 +571,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq1 h_q3m / h_q3q1, C~_r = h_r - h_rq1 h_q3 / h_q3q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q1| < singular_threshold.
+// Status::singular (zeros) when |h_q3q1| < singular_threshold sqrt(|h_q3q3 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q1| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q1| < singular_threshold sqrt(|h_q3q3
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -596,27 +609,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq2 h_q3m / h_q3q2, C~_r = h_r - h_rq2 h_q3 / h_q3q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q2| < singular_threshold.
+// Status::singular (zeros) when |h_q3q2| < singular_threshold sqrt(|h_q3q3 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q2| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q2| < singular_threshold sqrt(|h_q3q3
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -633,27 +647,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq4 h_q3m / h_q3q4, C~_r = h_r - h_rq4 h_q3 / h_q3q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q4| < singular_threshold.
+// Status::singular (zeros) when |h_q3q4| < singular_threshold sqrt(|h_q3q3 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q4| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q4| < singular_threshold sqrt(|h_q3q3
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -670,27 +685,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq5 h_q3m / h_q3q5, C~_r = h_r - h_rq5 h_q3 / h_q3q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q5| < singular_threshold.
+// Status::singular (zeros) when |h_q3q5| < singular_threshold sqrt(|h_q3q3 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q5| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q5| < singular_threshold sqrt(|h_q3q3
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -707,27 +723,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q3m / h_q3q6, C~_r = h_r - h_rq6 h_q3 / h_q3q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q6| < singular_threshold.
+// Status::singular (zeros) when |h_q3q6| < singular_threshold sqrt(|h_q3q3 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q6| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q6| < singular_threshold sqrt(|h_q3q3
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -744,27 +761,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q3m / h_q3q7, C~_r = h_r - h_rq7 h_q3 / h_q3q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q7| < singular_threshold.
+// Status::singular (zeros) when |h_q3q7| < singular_threshold sqrt(|h_q3q3 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q7| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q7| < singular_threshold sqrt(|h_q3q3
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q3 through the coupling
@@ -781,27 +799,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq1 h_q4m / h_q4q1, C~_r = h_r - h_rq1 h_q4 / h_q4q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q1| < singular_threshold.
+// Status::singular (zeros) when |h_q4q1| < singular_threshold sqrt(|h_q4q4 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q1| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q1| < singular_threshold sqrt(|h_q4q4
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -818,27 +837,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq2 h_q4m / h_q4q2, C~_r = h_r - h_rq2 h_q4 / h_q4q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q2| < singular_threshold.
+// Status::singular (zeros) when |h_q4q2| < singular_threshold sqrt(|h_q4q4 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q2| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q2| < singular_threshold sqrt(|h_q4q4
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -855,27 +875,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq3 h_q4m / h_q4q3, C~_r = h_r - h_rq3 h_q4 / h_q4q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q3| < singular_threshold.
+// Status::singular (zeros) when |h_q4q3| < singular_threshold sqrt(|h_q4q4 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q3| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q3| < singular_threshold sqrt(|h_q4q4
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -892,27 +913,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq5 h_q4m / h_q4q5, C~_r = h_r - h_rq5 h_q4 / h_q4q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q5| < singular_threshold.
+// Status::singular (zeros) when |h_q4q5| < singular_threshold sqrt(|h_q4q4 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q5| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q5| < singular_threshold sqrt(|h_q4q4
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -929,27 +951,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q4m / h_q4q6, C~_r = h_r - h_rq6 h_q4 / h_q4q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q6| < singular_threshold.
+// Status::singular (zeros) when |h_q4q6| < singular_threshold sqrt(|h_q4q4 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q6| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q6| < singular_threshold sqrt(|h_q4q4
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -966,27 +989,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q4m / h_q4q7, C~_r = h_r - h_rq7 h_q4 / h_q4q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q7| < singular_threshold.
+// Status::singular (zeros) when |h_q4q7| < singular_threshold sqrt(|h_q4q4 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q7| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q7| < singular_threshold sqrt(|h_q4q4
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q4 through the coupling
@@ -1003,27 +1027,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq1 h_q5m / h_q5q1, C~_r = h_r - h_rq1 h_q5 / h_q5q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q1| < singular_threshold.
+// Status::singular (zeros) when |h_q5q1| < singular_threshold sqrt(|h_q5q5 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q1| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q1| < singular_threshold sqrt(|h_q5q5
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -1040,27 +1065,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq2 h_q5m / h_q5q2, C~_r = h_r - h_rq2 h_q5 / h_q5q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q2| < singular_threshold.
+// Status::singular (zeros) when |h_q5q2| < singular_threshold sqrt(|h_q5q5 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q2| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q2| < singular_threshold sqrt(|h_q5q5
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1077,27 +1103,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq3 h_q5m / h_q5q3, C~_r = h_r - h_rq3 h_q5 / h_q5q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q3| < singular_threshold.
+// Status::singular (zeros) when |h_q5q3| < singular_threshold sqrt(|h_q5q5 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q3| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q3| < singular_threshold sqrt(|h_q5q5
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1114,27 +1141,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq4 h_q5m / h_q5q4, C~_r = h_r - h_rq4 h_q5 / h_q5q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q4| < singular_threshold.
+// Status::singular (zeros) when |h_q5q4| < singular_threshold sqrt(|h_q5q5 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q4| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q4| < singular_threshold sqrt(|h_q5q5
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1151,27 +1179,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q5m / h_q5q6, C~_r = h_r - h_rq6 h_q5 / h_q5q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q6| < singular_threshold.
+// Status::singular (zeros) when |h_q5q6| < singular_threshold sqrt(|h_q5q5 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q6| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q6| < singular_threshold sqrt(|h_q5q5
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1188,27 +1217,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q5m / h_q5q7, C~_r = h_r - h_rq7 h_q5 / h_q5q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q7| < singular_threshold.
+// Status::singular (zeros) when |h_q5q7| < singular_threshold sqrt(|h_q5q5 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q7| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q7| < singular_threshold sqrt(|h_q5q5
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q5 through the coupling
@@ -1225,27 +1255,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq1 h_q6m / h_q6q1, C~_r = h_r - h_rq1 h_q6 / h_q6q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q1| < singular_threshold.
+// Status::singular (zeros) when |h_q6q1| < singular_threshold sqrt(|h_q6q6 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q1| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q1| < singular_threshold sqrt(|h_q6q6
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1262,27 +1293,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq2 h_q6m / h_q6q2, C~_r = h_r - h_rq2 h_q6 / h_q6q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q2| < singular_threshold.
+// Status::singular (zeros) when |h_q6q2| < singular_threshold sqrt(|h_q6q6 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q2| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q2| < singular_threshold sqrt(|h_q6q6
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1299,27 +1331,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq3 h_q6m / h_q6q3, C~_r = h_r - h_rq3 h_q6 / h_q6q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q3| < singular_threshold.
+// Status::singular (zeros) when |h_q6q3| < singular_threshold sqrt(|h_q6q6 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q3| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q3| < singular_threshold sqrt(|h_q6q6
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1336,27 +1369,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq4 h_q6m / h_q6q4, C~_r = h_r - h_rq4 h_q6 / h_q6q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q4| < singular_threshold.
+// Status::singular (zeros) when |h_q6q4| < singular_threshold sqrt(|h_q6q6 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q4| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q4| < singular_threshold sqrt(|h_q6q6
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1373,27 +1407,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq5 h_q6m / h_q6q5, C~_r = h_r - h_rq5 h_q6 / h_q6q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q5| < singular_threshold.
+// Status::singular (zeros) when |h_q6q5| < singular_threshold sqrt(|h_q6q6 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q5| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q5| < singular_threshold sqrt(|h_q6q6
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling
@@ -1410,27 +1445,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq7 h_q6m / h_q6q7, C~_r = h_r - h_rq7 h_q6 / h_q6q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q7| < singular_threshold.
+// Status::singular (zeros) when |h_q6q7| < singular_threshold sqrt(|h_q6q6 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q7| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q7| < singular_threshold sqrt(|h_q6q6
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q6 through the coupling
@@ -1447,27 +1483,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq1 h_q7m / h_q7q1, C~_r = h_r - h_rq1 h_q7 / h_q7q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q1| < singular_threshold.
+// Status::singular (zeros) when |h_q7q1| < singular_threshold sqrt(|h_q7q7 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q1| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q1| < singular_threshold sqrt(|h_q7q7
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q7 through the coupling
@@ -1484,27 +1521,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq2 h_q7m / h_q7q2, C~_r = h_r - h_rq2 h_q7 / h_q7q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q2| < singular_threshold.
+// Status::singular (zeros) when |h_q7q2| < singular_threshold sqrt(|h_q7q7 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q2| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q2| < singular_threshold sqrt(|h_q7q7
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q7 through the coupling
@@ -1521,27 +1559,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq3 h_q7m / h_q7q3, C~_r = h_r - h_rq3 h_q7 / h_q7q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q3| < singular_threshold.
+// Status::singular (zeros) when |h_q7q3| < singular_threshold sqrt(|h_q7q7 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q3| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q3| < singular_threshold sqrt(|h_q7q7
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q7 through the coupling
@@ -1558,27 +1597,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq4 h_q7m / h_q7q4, C~_r = h_r - h_rq4 h_q7 / h_q7q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q4| < singular_threshold.
+// Status::singular (zeros) when |h_q7q4| < singular_threshold sqrt(|h_q7q7 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q4| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q4| < singular_threshold sqrt(|h_q7q7
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q7 through the coupling
@@ -1595,27 +1635,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq5 h_q7m / h_q7q5, C~_r = h_r - h_rq5 h_q7 / h_q7q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q5| < singular_threshold.
+// Status::singular (zeros) when |h_q7q5| < singular_threshold sqrt(|h_q7q7 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q5| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q5| < singular_threshold sqrt(|h_q7q7
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q7 through the coupling
@@ -1632,27 +1673,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq6 h_q7m / h_q7q6, C~_r = h_r - h_rq6 h_q7 / h_q7q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q6| < singular_threshold.
+// Status::singular (zeros) when |h_q7q6| < singular_threshold sqrt(|h_q7q7 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 757 mul, 574 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 759 mul, 574 add, 6 div, 23 calls
 Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q6| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q6| < singular_threshold sqrt(|h_q7q7
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 805 mul, 622 add, 6 div, 22 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 807 mul, 622 add, 6 div, 23 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q7 through the coupling

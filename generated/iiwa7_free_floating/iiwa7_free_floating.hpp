@@ -24,7 +24,7 @@ inline constexpr int dof = 7;
 inline constexpr int link_count = 7;
 inline constexpr const char* coordinate_names[dof] = {"q1", "q2", "q3", "q4", "q5", "q6", "q7"};
 inline constexpr int base_twist_dim = 6;
-inline constexpr double default_singular_threshold = 1e-09;
+inline constexpr double default_singular_threshold = 0.001;
 
 enum class Status { ok = 0, singular = 1 };
 
@@ -139,27 +139,28 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq2 h_q1m / h_q1q2, C~_r = h_r - h_rq2 h_q1 / h_q1q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q2| < singular_threshold.
+// Status::singular (zeros) when |h_q1q2| < singular_threshold sqrt(|h_q1q1 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q2| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q2| < singular_threshold sqrt(|h_q1q1
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -176,27 +177,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq3 h_q1m / h_q1q3, C~_r = h_r - h_rq3 h_q1 / h_q1q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q3| < singular_threshold.
+// Status::singular (zeros) when |h_q1q3| < singular_threshold sqrt(|h_q1q1 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q3| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q3| < singular_threshold sqrt(|h_q1q1
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -213,27 +215,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq4 h_q1m / h_q1q4, C~_r = h_r - h_rq4 h_q1 / h_q1q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q4| < singular_threshold.
+// Status::singular (zeros) when |h_q1q4| < singular_threshold sqrt(|h_q1q1 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q4| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q4| < singular_threshold sqrt(|h_q1q1
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -250,27 +253,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq5 h_q1m / h_q1q5, C~_r = h_r - h_rq5 h_q1 / h_q1q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q5| < singular_threshold.
+// Status::singular (zeros) when |h_q1q5| < singular_threshold sqrt(|h_q1q1 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q5| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q5| < singular_threshold sqrt(|h_q1q1
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -287,27 +291,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q1m / h_q1q6, C~_r = h_r - h_rq6 h_q1 / h_q1q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q6| < singular_threshold.
+// Status::singular (zeros) when |h_q1q6| < singular_threshold sqrt(|h_q1q1 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q6| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q6| < singular_threshold sqrt(|h_q1q1
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -324,27 +329,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q2, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q1m / h_q1q7, C~_r = h_r - h_rq7 h_q1 / h_q1q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q1q7| < singular_threshold.
+// Status::singular (zeros) when |h_q1q7| < singular_threshold sqrt(|h_q1q1 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[0] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on
-// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q7| < singular_threshold.
+// q1 (eq. 16). Status::singular and tau = 0 when |h_q1q7| < singular_threshold sqrt(|h_q1q1
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q1 through the coupling
@@ -361,27 +367,28 @@ void pd_failure_recovery_torque_failed_q1_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq1 h_q2m / h_q2q1, C~_r = h_r - h_rq1 h_q2 / h_q2q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q1| < singular_threshold.
+// Status::singular (zeros) when |h_q2q1| < singular_threshold sqrt(|h_q2q2 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q1| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q1| < singular_threshold sqrt(|h_q2q2
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -398,27 +405,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq3 h_q2m / h_q2q3, C~_r = h_r - h_rq3 h_q2 / h_q2q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q3| < singular_threshold.
+// Status::singular (zeros) when |h_q2q3| < singular_threshold sqrt(|h_q2q2 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q3| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q3| < singular_threshold sqrt(|h_q2q2
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -435,27 +443,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq4 h_q2m / h_q2q4, C~_r = h_r - h_rq4 h_q2 / h_q2q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q4| < singular_threshold.
+// Status::singular (zeros) when |h_q2q4| < singular_threshold sqrt(|h_q2q2 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q4| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q4| < singular_threshold sqrt(|h_q2q2
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -472,27 +481,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq5 h_q2m / h_q2q5, C~_r = h_r - h_rq5 h_q2 / h_q2q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q5| < singular_threshold.
+// Status::singular (zeros) when |h_q2q5| < singular_threshold sqrt(|h_q2q2 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q5| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q5| < singular_threshold sqrt(|h_q2q2
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -509,27 +519,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q2m / h_q2q6, C~_r = h_r - h_rq6 h_q2 / h_q2q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q6| < singular_threshold.
+// Status::singular (zeros) when |h_q2q6| < singular_threshold sqrt(|h_q2q2 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q6| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q6| < singular_threshold sqrt(|h_q2q2
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -546,27 +557,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q3, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q2m / h_q2q7, C~_r = h_r - h_rq7 h_q2 / h_q2q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q2q7| < singular_threshold.
+// Status::singular (zeros) when |h_q2q7| < singular_threshold sqrt(|h_q2q2 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[1] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on
-// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q7| < singular_threshold.
+// q2 (eq. 16). Status::singular and tau = 0 when |h_q2q7| < singular_threshold sqrt(|h_q2q2
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q2 through the coupling
@@ -583,27 +595,28 @@ void pd_failure_recovery_torque_failed_q2_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq1 h_q3m / h_q3q1, C~_r = h_r - h_rq1 h_q3 / h_q3q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q1| < singular_threshold.
+// Status::singular (zeros) when |h_q3q1| < singular_threshold sqrt(|h_q3q3 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q1| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q1| < singular_threshold sqrt(|h_q3q3
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -620,27 +633,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq2 h_q3m / h_q3q2, C~_r = h_r - h_rq2 h_q3 / h_q3q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q2| < singular_threshold.
+// Status::singular (zeros) when |h_q3q2| < singular_threshold sqrt(|h_q3q3 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q2| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q2| < singular_threshold sqrt(|h_q3q3
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -657,27 +671,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq4 h_q3m / h_q3q4, C~_r = h_r - h_rq4 h_q3 / h_q3q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q4| < singular_threshold.
+// Status::singular (zeros) when |h_q3q4| < singular_threshold sqrt(|h_q3q3 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q4| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q4| < singular_threshold sqrt(|h_q3q3
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -694,27 +709,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq5 h_q3m / h_q3q5, C~_r = h_r - h_rq5 h_q3 / h_q3q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q5| < singular_threshold.
+// Status::singular (zeros) when |h_q3q5| < singular_threshold sqrt(|h_q3q3 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q5| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q5| < singular_threshold sqrt(|h_q3q3
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -731,27 +747,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q3m / h_q3q6, C~_r = h_r - h_rq6 h_q3 / h_q3q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q6| < singular_threshold.
+// Status::singular (zeros) when |h_q3q6| < singular_threshold sqrt(|h_q3q3 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q6| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q6| < singular_threshold sqrt(|h_q3q3
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -768,27 +785,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q4, q5, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q3m / h_q3q7, C~_r = h_r - h_rq7 h_q3 / h_q3q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q3q7| < singular_threshold.
+// Status::singular (zeros) when |h_q3q7| < singular_threshold sqrt(|h_q3q3 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[2] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on
-// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q7| < singular_threshold.
+// q3 (eq. 16). Status::singular and tau = 0 when |h_q3q7| < singular_threshold sqrt(|h_q3q3
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q3 through the coupling
@@ -805,27 +823,28 @@ void pd_failure_recovery_torque_failed_q3_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq1 h_q4m / h_q4q1, C~_r = h_r - h_rq1 h_q4 / h_q4q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q1| < singular_threshold.
+// Status::singular (zeros) when |h_q4q1| < singular_threshold sqrt(|h_q4q4 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q1| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q1| < singular_threshold sqrt(|h_q4q4
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -842,27 +861,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq2 h_q4m / h_q4q2, C~_r = h_r - h_rq2 h_q4 / h_q4q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q2| < singular_threshold.
+// Status::singular (zeros) when |h_q4q2| < singular_threshold sqrt(|h_q4q4 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q2| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q2| < singular_threshold sqrt(|h_q4q4
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -879,27 +899,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq3 h_q4m / h_q4q3, C~_r = h_r - h_rq3 h_q4 / h_q4q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q3| < singular_threshold.
+// Status::singular (zeros) when |h_q4q3| < singular_threshold sqrt(|h_q4q4 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q3| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q3| < singular_threshold sqrt(|h_q4q4
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -916,27 +937,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq5 h_q4m / h_q4q5, C~_r = h_r - h_rq5 h_q4 / h_q4q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q5| < singular_threshold.
+// Status::singular (zeros) when |h_q4q5| < singular_threshold sqrt(|h_q4q4 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q5| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q5| < singular_threshold sqrt(|h_q4q4
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -953,27 +975,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q4m / h_q4q6, C~_r = h_r - h_rq6 h_q4 / h_q4q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q6| < singular_threshold.
+// Status::singular (zeros) when |h_q4q6| < singular_threshold sqrt(|h_q4q4 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q6| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q6| < singular_threshold sqrt(|h_q4q4
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -990,27 +1013,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q5, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q4m / h_q4q7, C~_r = h_r - h_rq7 h_q4 / h_q4q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q4q7| < singular_threshold.
+// Status::singular (zeros) when |h_q4q7| < singular_threshold sqrt(|h_q4q4 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[3] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on
-// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q7| < singular_threshold.
+// q4 (eq. 16). Status::singular and tau = 0 when |h_q4q7| < singular_threshold sqrt(|h_q4q4
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q4 through the coupling
@@ -1027,27 +1051,28 @@ void pd_failure_recovery_torque_failed_q4_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq1 h_q5m / h_q5q1, C~_r = h_r - h_rq1 h_q5 / h_q5q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q1| < singular_threshold.
+// Status::singular (zeros) when |h_q5q1| < singular_threshold sqrt(|h_q5q5 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q1| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q1| < singular_threshold sqrt(|h_q5q5
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -1064,27 +1089,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq2 h_q5m / h_q5q2, C~_r = h_r - h_rq2 h_q5 / h_q5q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q2| < singular_threshold.
+// Status::singular (zeros) when |h_q5q2| < singular_threshold sqrt(|h_q5q5 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q2| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q2| < singular_threshold sqrt(|h_q5q5
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1101,27 +1127,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq3 h_q5m / h_q5q3, C~_r = h_r - h_rq3 h_q5 / h_q5q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q3| < singular_threshold.
+// Status::singular (zeros) when |h_q5q3| < singular_threshold sqrt(|h_q5q5 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q3| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q3| < singular_threshold sqrt(|h_q5q5
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1138,27 +1165,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq4 h_q5m / h_q5q4, C~_r = h_r - h_rq4 h_q5 / h_q5q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q4| < singular_threshold.
+// Status::singular (zeros) when |h_q5q4| < singular_threshold sqrt(|h_q5q5 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q4| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q4| < singular_threshold sqrt(|h_q5q5
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1175,27 +1203,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq6 h_q5m / h_q5q6, C~_r = h_r - h_rq6 h_q5 / h_q5q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q6| < singular_threshold.
+// Status::singular (zeros) when |h_q5q6| < singular_threshold sqrt(|h_q5q5 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q6| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q6| < singular_threshold sqrt(|h_q5q5
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1212,27 +1241,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q6, q7); H~_rm =
 // h_rm - h_rq7 h_q5m / h_q5q7, C~_r = h_r - h_rq7 h_q5 / h_q5q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q5q7| < singular_threshold.
+// Status::singular (zeros) when |h_q5q7| < singular_threshold sqrt(|h_q5q5 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[4] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on
-// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q7| < singular_threshold.
+// q5 (eq. 16). Status::singular and tau = 0 when |h_q5q7| < singular_threshold sqrt(|h_q5q5
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q5 through the coupling
@@ -1249,27 +1279,28 @@ void pd_failure_recovery_torque_failed_q5_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq1 h_q6m / h_q6q1, C~_r = h_r - h_rq1 h_q6 / h_q6q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q1| < singular_threshold.
+// Status::singular (zeros) when |h_q6q1| < singular_threshold sqrt(|h_q6q6 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q1| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q1| < singular_threshold sqrt(|h_q6q6
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1286,27 +1317,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq2 h_q6m / h_q6q2, C~_r = h_r - h_rq2 h_q6 / h_q6q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q2| < singular_threshold.
+// Status::singular (zeros) when |h_q6q2| < singular_threshold sqrt(|h_q6q6 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q2| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q2| < singular_threshold sqrt(|h_q6q6
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1323,27 +1355,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq3 h_q6m / h_q6q3, C~_r = h_r - h_rq3 h_q6 / h_q6q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q3| < singular_threshold.
+// Status::singular (zeros) when |h_q6q3| < singular_threshold sqrt(|h_q6q6 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q3| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q3| < singular_threshold sqrt(|h_q6q6
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1360,27 +1393,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq4 h_q6m / h_q6q4, C~_r = h_r - h_rq4 h_q6 / h_q6q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q4| < singular_threshold.
+// Status::singular (zeros) when |h_q6q4| < singular_threshold sqrt(|h_q6q6 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q4| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q4| < singular_threshold sqrt(|h_q6q6
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1397,27 +1431,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq5 h_q6m / h_q6q5, C~_r = h_r - h_rq5 h_q6 / h_q6q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q5| < singular_threshold.
+// Status::singular (zeros) when |h_q6q5| < singular_threshold sqrt(|h_q6q6 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q5| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q5| < singular_threshold sqrt(|h_q6q6
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling
@@ -1434,27 +1469,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q7
 // sacrificed: z = (q1, q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q5, q7); H~_rm =
 // h_rm - h_rq7 h_q6m / h_q6q7, C~_r = h_r - h_rq7 h_q6 / h_q6q7, h = C qd + forces.
-// Status::singular (zeros) when |h_q6q7| < singular_threshold.
+// Status::singular (zeros) when |h_q6q7| < singular_threshold sqrt(|h_q6q6 h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q7 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q6); tau[5] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on
-// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q7| < singular_threshold.
+// q6 (eq. 16). Status::singular and tau = 0 when |h_q6q7| < singular_threshold sqrt(|h_q6q6
+// h_q7q7|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q6 through the coupling
@@ -1471,27 +1507,28 @@ void pd_failure_recovery_torque_failed_q6_acting_q7(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq1 h_q7m / h_q7q1, C~_r = h_r - h_rq1 h_q7 / h_q7q1, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q1| < singular_threshold.
+// Status::singular (zeros) when |h_q7q1| < singular_threshold sqrt(|h_q7q7 h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q1| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q1| < singular_threshold sqrt(|h_q7q7
+// h_q1q1|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q7 through the coupling
@@ -1508,27 +1545,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq2 h_q7m / h_q7q2, C~_r = h_r - h_rq2 h_q7 / h_q7q2, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q2| < singular_threshold.
+// Status::singular (zeros) when |h_q7q2| < singular_threshold sqrt(|h_q7q7 h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q2| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q2| < singular_threshold sqrt(|h_q7q7
+// h_q2q2|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q7 through the coupling
@@ -1545,27 +1583,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq3 h_q7m / h_q7q3, C~_r = h_r - h_rq3 h_q7 / h_q7q3, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q3| < singular_threshold.
+// Status::singular (zeros) when |h_q7q3| < singular_threshold sqrt(|h_q7q7 h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q3| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q3| < singular_threshold sqrt(|h_q7q7
+// h_q3q3|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q7 through the coupling
@@ -1582,27 +1621,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq4 h_q7m / h_q7q4, C~_r = h_r - h_rq4 h_q7 / h_q7q4, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q4| < singular_threshold.
+// Status::singular (zeros) when |h_q7q4| < singular_threshold sqrt(|h_q7q7 h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q4| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q4| < singular_threshold sqrt(|h_q7q7
+// h_q4q4|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q7 through the coupling
@@ -1619,27 +1659,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq5 h_q7m / h_q7q5, C~_r = h_r - h_rq5 h_q7 / h_q7q5, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q5| < singular_threshold.
+// Status::singular (zeros) when |h_q7q5| < singular_threshold sqrt(|h_q7q7 h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q5| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q5| < singular_threshold sqrt(|h_q7q7
+// h_q5q5|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q7 through the coupling
@@ -1656,27 +1697,28 @@ void pd_failure_recovery_torque_failed_q7_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q7 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5, q7), tau~ = torques of (q1, q2, q3, q4, q5, q6); H~_rm =
 // h_rm - h_rq6 h_q7m / h_q7q6, C~_r = h_r - h_rq6 h_q7 / h_q7q6, h = C qd + forces.
-// Status::singular (zeros) when |h_q7q6| < singular_threshold.
+// Status::singular (zeros) when |h_q7q6| < singular_threshold sqrt(|h_q7q7 h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1280 mul, 1057 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1282 mul, 1057 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5, q7); tau[6] = 0. Applied to the
 // robot it gives zdd = Kp (z_des - z) - Kd zdot; q_q7 converges when the inertia does not depend on
-// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q6| < singular_threshold.
+// q7 (eq. 16). Status::singular and tau = 0 when |h_q7q6| < singular_threshold sqrt(|h_q7q7
+// h_q6q6|).
 //   q [7]: coordinates
 //   qd [7]: rates
 //   z_des [6]: set point of z
 //   kp [6]: diagonal of Kp
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 1328 mul, 1105 add, 9 div, 14 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 1330 mul, 1105 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q7 through the coupling

@@ -27,7 +27,7 @@ inline constexpr int dof = 4;
 inline constexpr int link_count = 2;
 inline constexpr const char* coordinate_names[dof] = {"q1", "q2", "theta_m1", "theta_m2"};
 inline constexpr int base_twist_dim = 3;
-inline constexpr double default_singular_threshold = 1e-09;
+inline constexpr double default_singular_threshold = 0.001;
 
 enum class Status { ok = 0, singular = 1 };
 

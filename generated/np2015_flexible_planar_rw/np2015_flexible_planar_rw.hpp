@@ -26,7 +26,7 @@ inline constexpr const char* robot_name = "np2015_flexible_planar_rw";
 inline constexpr int dof = 5;
 inline constexpr int link_count = 2;
 inline constexpr const char* coordinate_names[dof] = {"theta0", "q1", "q2", "theta_m1", "theta_m2"};
-inline constexpr double default_singular_threshold = 1e-09;
+inline constexpr double default_singular_threshold = 0.001;
 
 enum class Status { ok = 0, singular = 1 };
 

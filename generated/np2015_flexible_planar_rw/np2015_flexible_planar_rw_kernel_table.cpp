@@ -1,5 +1,6 @@
-// np2015_flexible_planar_rw: the runtime's KernelTable (default Parameters). Generated from
-// robots/np2015_flexible_planar_rw.yaml; do not edit.
+// np2015_flexible_planar_rw: the runtime's KernelTable, every kernel of
+// runtime/model/kernel_catalogue.def this robot has, with the design parameters passed as an array.
+// Generated from robots/np2015_flexible_planar_rw.yaml; do not edit.
 #include "np2015_flexible_planar_rw.hpp"
 #include "runtime/model/kernel_table.hpp"
 
@@ -9,20 +10,54 @@ const runtime::KernelTable& kernel_table();
 
 namespace {
 
-void table_mass_matrix(const double* q, double* H) { mass_matrix(q, H); }
-void table_bias(const double* q, const double* qd, double* b) { bias(q, qd, b); }
-void table_coriolis_matrix(const double* q, const double* qd, double* C) { coriolis_matrix(q, qd, C); }
-void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau) { inverse_dynamics(q, qd, qdd, tau); }
-runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd) { return forward_dynamics(q, qd, tau, qdd) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
-double table_kinetic_energy(const double* q, const double* qd) { return kinetic_energy(q, qd); }
-double table_potential_energy(const double* q) { return potential_energy(q); }
-void table_link_origins(const double* q, double* origins) { link_origins(q, origins); }
-void table_end_effector(const double* q, double* x) { end_effector(q, x); }
-void table_end_effector_jacobian(const double* q, double* J) { end_effector_jacobian(q, J); }
-void table_base_cm_from_system_cm(const double* q, double* r) { base_cm_from_system_cm(q, r); }
-void table_spring_force(const double* q, double* f) { spring_force(q, f); }
-void table_damping_force(const double* qd, double* f) { damping_force(qd, f); }
-void table_motor_input(double* N) { motor_input(N); }
+// Design parameters in the order of Parameters' fields; the runtime passes their values as an array
+// (nullptr: the description's defaults).
+constexpr int parameter_count = 21;
+const char* const parameter_names[parameter_count] = {"m0", "I0", "r0", "l1", "r1", "m1", "I1", "n1", "k1", "b1", "mm1", "Im1", "l2", "r2", "m2", "I2", "n2", "k2", "b2", "mm2", "Im2"};
+const double parameter_defaults[parameter_count] = {Parameters{}.m0, Parameters{}.I0, Parameters{}.r0, Parameters{}.l1, Parameters{}.r1, Parameters{}.m1, Parameters{}.I1, Parameters{}.n1, Parameters{}.k1, Parameters{}.b1, Parameters{}.mm1, Parameters{}.Im1, Parameters{}.l2, Parameters{}.r2, Parameters{}.m2, Parameters{}.I2, Parameters{}.n2, Parameters{}.k2, Parameters{}.b2, Parameters{}.mm2, Parameters{}.Im2};
+
+Parameters parameters_from(const double* p) {
+  Parameters v;
+  if (p) {
+    v.m0 = p[0];
+    v.I0 = p[1];
+    v.r0 = p[2];
+    v.l1 = p[3];
+    v.r1 = p[4];
+    v.m1 = p[5];
+    v.I1 = p[6];
+    v.n1 = p[7];
+    v.k1 = p[8];
+    v.b1 = p[9];
+    v.mm1 = p[10];
+    v.Im1 = p[11];
+    v.l2 = p[12];
+    v.r2 = p[13];
+    v.m2 = p[14];
+    v.I2 = p[15];
+    v.n2 = p[16];
+    v.k2 = p[17];
+    v.b2 = p[18];
+    v.mm2 = p[19];
+    v.Im2 = p[20];
+  }
+  return v;
+}
+
+void table_mass_matrix(const double* q, double* H, const double* p) { mass_matrix(q, H, parameters_from(p)); }
+void table_bias(const double* q, const double* qd, double* b, const double* p) { bias(q, qd, b, parameters_from(p)); }
+void table_coriolis_matrix(const double* q, const double* qd, double* C, const double* p) { coriolis_matrix(q, qd, C, parameters_from(p)); }
+double table_potential_energy(const double* q, const double* p) { return potential_energy(q, parameters_from(p)); }
+void table_spring_force(const double* q, double* f, const double* p) { spring_force(q, f, parameters_from(p)); }
+void table_damping_force(const double* qd, double* f, const double* p) { damping_force(qd, f, parameters_from(p)); }
+void table_motor_input(double* N, const double* p) { motor_input(N, parameters_from(p)); }
+void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const double* p) { inverse_dynamics(q, qd, qdd, tau, parameters_from(p)); }
+runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const double* p) { return forward_dynamics(q, qd, tau, qdd, parameters_from(p)) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+double table_kinetic_energy(const double* q, const double* qd, const double* p) { return kinetic_energy(q, qd, parameters_from(p)); }
+void table_end_effector(const double* q, double* x, const double* p) { end_effector(q, x, parameters_from(p)); }
+void table_end_effector_jacobian(const double* q, double* J, const double* p) { end_effector_jacobian(q, J, parameters_from(p)); }
+void table_link_origins(const double* q, double* origins, const double* p) { link_origins(q, origins, parameters_from(p)); }
+void table_base_cm_from_system_cm(const double* q, double* r, const double* p) { base_cm_from_system_cm(q, r, parameters_from(p)); }
 
 }  // namespace
 
@@ -36,20 +71,23 @@ const runtime::KernelTable& kernel_table() {
     t.base = runtime::BaseKind::attitude_controlled;
     t.link_count = link_count;
     t.motor_count = 2;
+    t.parameter_count = parameter_count;
+    t.parameter_names = parameter_names;
+    t.parameter_defaults = parameter_defaults;
     t.mass_matrix = &table_mass_matrix;
     t.bias = &table_bias;
     t.coriolis_matrix = &table_coriolis_matrix;
-    t.inverse_dynamics = &table_inverse_dynamics;
-    t.forward_dynamics = &table_forward_dynamics;
-    t.kinetic_energy = &table_kinetic_energy;
     t.potential_energy = &table_potential_energy;
-    t.link_origins = &table_link_origins;
-    t.end_effector = &table_end_effector;
-    t.end_effector_jacobian = &table_end_effector_jacobian;
-    t.base_cm_from_system_cm = &table_base_cm_from_system_cm;
     t.spring_force = &table_spring_force;
     t.damping_force = &table_damping_force;
     t.motor_input = &table_motor_input;
+    t.inverse_dynamics = &table_inverse_dynamics;
+    t.forward_dynamics = &table_forward_dynamics;
+    t.kinetic_energy = &table_kinetic_energy;
+    t.end_effector = &table_end_effector;
+    t.end_effector_jacobian = &table_end_effector_jacobian;
+    t.link_origins = &table_link_origins;
+    t.base_cm_from_system_cm = &table_base_cm_from_system_cm;
     return t;
   }();
   return table;

@@ -22,7 +22,7 @@ inline constexpr const char* robot_name = "pd1991_decoupled_axis";
 inline constexpr int dof = 3;
 inline constexpr int link_count = 3;
 inline constexpr const char* coordinate_names[dof] = {"q1", "q2", "q3"};
-inline constexpr double default_singular_threshold = 1e-09;
+inline constexpr double default_singular_threshold = 0.001;
 
 enum class Status { ok = 0, singular = 1 };
 
@@ -116,27 +116,27 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3), tau~ = torques of (q2, q3); H~_rm = h_rm - h_rq2 h_q1m / h_q1q2, C~_r =
 // h_r - h_rq2 h_q1 / h_q1q2, h = C qd + forces. Status::singular (zeros) when |h_q1q2| <
-// singular_threshold.
+// singular_threshold sqrt(|h_q1q1 h_q2q2|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 130 mul, 98 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 132 mul, 98 add, 2 div, 5 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3); tau[0] = 0. Applied to the robot it gives zdd =
 // Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on q1 (eq. 16).
-// Status::singular and tau = 0 when |h_q1q2| < singular_threshold.
+// Status::singular and tau = 0 when |h_q1q2| < singular_threshold sqrt(|h_q1q1 h_q2q2|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   z_des [2]: set point of z
 //   kp [2]: diagonal of Kp
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 140 mul, 106 add, 2 div, 5 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -153,27 +153,27 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2), tau~ = torques of (q2, q3); H~_rm = h_rm - h_rq3 h_q1m / h_q1q3, C~_r =
 // h_r - h_rq3 h_q1 / h_q1q3, h = C qd + forces. Status::singular (zeros) when |h_q1q3| <
-// singular_threshold.
+// singular_threshold sqrt(|h_q1q1 h_q3q3|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 130 mul, 98 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 132 mul, 98 add, 2 div, 5 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2); tau[0] = 0. Applied to the robot it gives zdd =
 // Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on q1 (eq. 16).
-// Status::singular and tau = 0 when |h_q1q3| < singular_threshold.
+// Status::singular and tau = 0 when |h_q1q3| < singular_threshold sqrt(|h_q1q1 h_q3q3|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   z_des [2]: set point of z
 //   kp [2]: diagonal of Kp
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 140 mul, 106 add, 2 div, 5 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -190,27 +190,27 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3), tau~ = torques of (q1, q3); H~_rm = h_rm - h_rq1 h_q2m / h_q2q1, C~_r =
 // h_r - h_rq1 h_q2 / h_q2q1, h = C qd + forces. Status::singular (zeros) when |h_q2q1| <
-// singular_threshold.
+// singular_threshold sqrt(|h_q2q2 h_q1q1|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 130 mul, 98 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 132 mul, 98 add, 2 div, 5 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3); tau[1] = 0. Applied to the robot it gives zdd =
 // Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on q2 (eq. 16).
-// Status::singular and tau = 0 when |h_q2q1| < singular_threshold.
+// Status::singular and tau = 0 when |h_q2q1| < singular_threshold sqrt(|h_q2q2 h_q1q1|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   z_des [2]: set point of z
 //   kp [2]: diagonal of Kp
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 140 mul, 106 add, 2 div, 5 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -227,27 +227,27 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2), tau~ = torques of (q1, q3); H~_rm = h_rm - h_rq3 h_q2m / h_q2q3, C~_r =
 // h_r - h_rq3 h_q2 / h_q2q3, h = C qd + forces. Status::singular (zeros) when |h_q2q3| <
-// singular_threshold.
+// singular_threshold sqrt(|h_q2q2 h_q3q3|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 130 mul, 98 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 132 mul, 98 add, 2 div, 5 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2); tau[1] = 0. Applied to the robot it gives zdd =
 // Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on q2 (eq. 16).
-// Status::singular and tau = 0 when |h_q2q3| < singular_threshold.
+// Status::singular and tau = 0 when |h_q2q3| < singular_threshold sqrt(|h_q2q2 h_q3q3|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   z_des [2]: set point of z
 //   kp [2]: diagonal of Kp
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 140 mul, 106 add, 2 div, 5 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -264,27 +264,27 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3), tau~ = torques of (q1, q2); H~_rm = h_rm - h_rq1 h_q3m / h_q3q1, C~_r =
 // h_r - h_rq1 h_q3 / h_q3q1, h = C qd + forces. Status::singular (zeros) when |h_q3q1| <
-// singular_threshold.
+// singular_threshold sqrt(|h_q3q3 h_q1q1|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 130 mul, 98 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 132 mul, 98 add, 2 div, 5 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3); tau[2] = 0. Applied to the robot it gives zdd =
 // Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on q3 (eq. 16).
-// Status::singular and tau = 0 when |h_q3q1| < singular_threshold.
+// Status::singular and tau = 0 when |h_q3q1| < singular_threshold sqrt(|h_q3q3 h_q1q1|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   z_des [2]: set point of z
 //   kp [2]: diagonal of Kp
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 140 mul, 106 add, 2 div, 5 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -301,27 +301,27 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3), tau~ = torques of (q1, q2); H~_rm = h_rm - h_rq2 h_q3m / h_q3q2, C~_r =
 // h_r - h_rq2 h_q3 / h_q3q2, h = C qd + forces. Status::singular (zeros) when |h_q3q2| <
-// singular_threshold.
+// singular_threshold sqrt(|h_q3q3 h_q2q2|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   H_reduced [2 x 2]: H~ (not symmetric)
 //   C_reduced [2]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 130 mul, 98 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 132 mul, 98 add, 2 div, 5 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3); tau[2] = 0. Applied to the robot it gives zdd =
 // Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on q3 (eq. 16).
-// Status::singular and tau = 0 when |h_q3q2| < singular_threshold.
+// Status::singular and tau = 0 when |h_q3q2| < singular_threshold sqrt(|h_q3q3 h_q2q2|).
 //   q [3]: coordinates
 //   qd [3]: rates
 //   z_des [2]: set point of z
 //   kp [2]: diagonal of Kp
 //   kd [2]: diagonal of Kd
 //   tau [3]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 138 mul, 106 add, 2 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 140 mul, 106 add, 2 div, 5 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling

@@ -1,5 +1,6 @@
-// pd1991_decoupled_axis: the runtime's KernelTable (default Parameters). Generated from
-// robots/pd1991_decoupled_axis.yaml; do not edit.
+// pd1991_decoupled_axis: the runtime's KernelTable, every kernel of
+// runtime/model/kernel_catalogue.def this robot has, with the design parameters passed as an array.
+// Generated from robots/pd1991_decoupled_axis.yaml; do not edit.
 #include "pd1991_decoupled_axis.hpp"
 #include "runtime/model/kernel_table.hpp"
 
@@ -9,15 +10,46 @@ const runtime::KernelTable& kernel_table();
 
 namespace {
 
-void table_mass_matrix(const double* q, double* H) { mass_matrix(q, H); }
-void table_bias(const double* q, const double* qd, double* b) { bias(q, qd, b); }
-void table_coriolis_matrix(const double* q, const double* qd, double* C) { coriolis_matrix(q, qd, C); }
-void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau) { inverse_dynamics(q, qd, qdd, tau); }
-runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd) { return forward_dynamics(q, qd, tau, qdd) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
-double table_kinetic_energy(const double* q, const double* qd) { return kinetic_energy(q, qd); }
-void table_link_origins(const double* q, double* origins) { link_origins(q, origins); }
-void table_end_effector(const double* q, double* x) { end_effector(q, x); }
-void table_end_effector_jacobian(const double* q, double* J) { end_effector_jacobian(q, J); }
+// Design parameters in the order of Parameters' fields; the runtime passes their values as an array
+// (nullptr: the description's defaults).
+constexpr int parameter_count = 6;
+const char* const parameter_names[parameter_count] = {"d2", "ixz2", "iyz2", "d3", "ixz3", "iyz3"};
+const double parameter_defaults[parameter_count] = {Parameters{}.d2, Parameters{}.ixz2, Parameters{}.iyz2, Parameters{}.d3, Parameters{}.ixz3, Parameters{}.iyz3};
+
+Parameters parameters_from(const double* p) {
+  Parameters v;
+  if (p) {
+    v.d2 = p[0];
+    v.ixz2 = p[1];
+    v.iyz2 = p[2];
+    v.d3 = p[3];
+    v.ixz3 = p[4];
+    v.iyz3 = p[5];
+  }
+  return v;
+}
+
+void table_mass_matrix(const double* q, double* H, const double* p) { mass_matrix(q, H, parameters_from(p)); }
+void table_bias(const double* q, const double* qd, double* b, const double* p) { bias(q, qd, b, parameters_from(p)); }
+void table_coriolis_matrix(const double* q, const double* qd, double* C, const double* p) { coriolis_matrix(q, qd, C, parameters_from(p)); }
+void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const double* p) { inverse_dynamics(q, qd, qdd, tau, parameters_from(p)); }
+runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const double* p) { return forward_dynamics(q, qd, tau, qdd, parameters_from(p)) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+double table_kinetic_energy(const double* q, const double* qd, const double* p) { return kinetic_energy(q, qd, parameters_from(p)); }
+void table_end_effector(const double* q, double* x, const double* p) { end_effector(q, x, parameters_from(p)); }
+void table_end_effector_jacobian(const double* q, double* J, const double* p) { end_effector_jacobian(q, J, parameters_from(p)); }
+void table_link_origins(const double* q, double* origins, const double* p) { link_origins(q, origins, parameters_from(p)); }
+runtime::KernelStatus table_reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const double* p, double singular_threshold) { return reduced_dynamics_failed_q1_sacrificed_q2(q, qd, H_reduced, C_reduced, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const double* p, double singular_threshold) { return failure_recovery_torque_failed_q1_sacrificed_q2(q, qd, z_des, kp, kd, tau, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const double* p, double singular_threshold) { return reduced_dynamics_failed_q1_sacrificed_q3(q, qd, H_reduced, C_reduced, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const double* p, double singular_threshold) { return failure_recovery_torque_failed_q1_sacrificed_q3(q, qd, z_des, kp, kd, tau, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const double* p, double singular_threshold) { return reduced_dynamics_failed_q2_sacrificed_q1(q, qd, H_reduced, C_reduced, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const double* p, double singular_threshold) { return failure_recovery_torque_failed_q2_sacrificed_q1(q, qd, z_des, kp, kd, tau, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const double* p, double singular_threshold) { return reduced_dynamics_failed_q2_sacrificed_q3(q, qd, H_reduced, C_reduced, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const double* p, double singular_threshold) { return failure_recovery_torque_failed_q2_sacrificed_q3(q, qd, z_des, kp, kd, tau, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const double* p, double singular_threshold) { return reduced_dynamics_failed_q3_sacrificed_q1(q, qd, H_reduced, C_reduced, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const double* p, double singular_threshold) { return failure_recovery_torque_failed_q3_sacrificed_q1(q, qd, z_des, kp, kd, tau, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const double* p, double singular_threshold) { return reduced_dynamics_failed_q3_sacrificed_q2(q, qd, H_reduced, C_reduced, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+runtime::KernelStatus table_failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const double* p, double singular_threshold) { return failure_recovery_torque_failed_q3_sacrificed_q2(q, qd, z_des, kp, kd, tau, parameters_from(p), singular_threshold) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
 
 }  // namespace
 
@@ -30,15 +62,45 @@ const runtime::KernelTable& kernel_table() {
     t.planar = false;
     t.base = runtime::BaseKind::fixed;
     t.link_count = link_count;
+    t.parameter_count = parameter_count;
+    t.parameter_names = parameter_names;
+    t.parameter_defaults = parameter_defaults;
     t.mass_matrix = &table_mass_matrix;
     t.bias = &table_bias;
     t.coriolis_matrix = &table_coriolis_matrix;
     t.inverse_dynamics = &table_inverse_dynamics;
     t.forward_dynamics = &table_forward_dynamics;
     t.kinetic_energy = &table_kinetic_energy;
-    t.link_origins = &table_link_origins;
     t.end_effector = &table_end_effector;
     t.end_effector_jacobian = &table_end_effector_jacobian;
+    t.link_origins = &table_link_origins;
+    static runtime::RecoveryKernels recovery[6];
+    recovery[0].failed = 0;
+    recovery[0].sacrificed = 1;
+    recovery[0].reduced_dynamics = &table_reduced_dynamics_failed_q1_sacrificed_q2;
+    recovery[0].failure_recovery_torque = &table_failure_recovery_torque_failed_q1_sacrificed_q2;
+    recovery[1].failed = 0;
+    recovery[1].sacrificed = 2;
+    recovery[1].reduced_dynamics = &table_reduced_dynamics_failed_q1_sacrificed_q3;
+    recovery[1].failure_recovery_torque = &table_failure_recovery_torque_failed_q1_sacrificed_q3;
+    recovery[2].failed = 1;
+    recovery[2].sacrificed = 0;
+    recovery[2].reduced_dynamics = &table_reduced_dynamics_failed_q2_sacrificed_q1;
+    recovery[2].failure_recovery_torque = &table_failure_recovery_torque_failed_q2_sacrificed_q1;
+    recovery[3].failed = 1;
+    recovery[3].sacrificed = 2;
+    recovery[3].reduced_dynamics = &table_reduced_dynamics_failed_q2_sacrificed_q3;
+    recovery[3].failure_recovery_torque = &table_failure_recovery_torque_failed_q2_sacrificed_q3;
+    recovery[4].failed = 2;
+    recovery[4].sacrificed = 0;
+    recovery[4].reduced_dynamics = &table_reduced_dynamics_failed_q3_sacrificed_q1;
+    recovery[4].failure_recovery_torque = &table_failure_recovery_torque_failed_q3_sacrificed_q1;
+    recovery[5].failed = 2;
+    recovery[5].sacrificed = 1;
+    recovery[5].reduced_dynamics = &table_reduced_dynamics_failed_q3_sacrificed_q2;
+    recovery[5].failure_recovery_torque = &table_failure_recovery_torque_failed_q3_sacrificed_q2;
+    t.recovery_count = 6;
+    t.recovery = recovery;
     return t;
   }();
   return table;

@@ -24,7 +24,7 @@ inline constexpr int dof = 2;
 inline constexpr int link_count = 2;
 inline constexpr const char* coordinate_names[dof] = {"q1", "q2"};
 inline constexpr int base_twist_dim = 3;
-inline constexpr double default_singular_threshold = 1e-09;
+inline constexpr double default_singular_threshold = 0.001;
 
 enum class Status { ok = 0, singular = 1 };
 
@@ -157,27 +157,27 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q2
 // sacrificed: z = (q1), tau~ = torques of (q2); H~_rm = h_rm - h_rq2 h_q1m / h_q1q2, C~_r = h_r -
 // h_rq2 h_q1 / h_q1q2, h = C qd + forces. Status::singular (zeros) when |h_q1q2| <
-// singular_threshold.
+// singular_threshold sqrt(|h_q1q1 h_q2q2|).
 //   q [2]: coordinates
 //   qd [2]: rates
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 113 mul, 77 add, 3 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 115 mul, 77 add, 3 div, 5 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1); tau[0] = 0. Applied to the robot it gives zdd = Kp
 // (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on q1 (eq. 16).
-// Status::singular and tau = 0 when |h_q1q2| < singular_threshold.
+// Status::singular and tau = 0 when |h_q1q2| < singular_threshold sqrt(|h_q1q1 h_q2q2|).
 //   q [2]: coordinates
 //   qd [2]: rates
 //   z_des [1]: set point of z
 //   kp [1]: diagonal of Kp
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 116 mul, 80 add, 3 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 118 mul, 80 add, 3 div, 5 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -194,27 +194,27 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q1
 // sacrificed: z = (q2), tau~ = torques of (q1); H~_rm = h_rm - h_rq1 h_q2m / h_q2q1, C~_r = h_r -
 // h_rq1 h_q2 / h_q2q1, h = C qd + forces. Status::singular (zeros) when |h_q2q1| <
-// singular_threshold.
+// singular_threshold sqrt(|h_q2q2 h_q1q1|).
 //   q [2]: coordinates
 //   qd [2]: rates
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 113 mul, 77 add, 3 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 115 mul, 77 add, 3 div, 5 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2); tau[1] = 0. Applied to the robot it gives zdd = Kp
 // (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on q2 (eq. 16).
-// Status::singular and tau = 0 when |h_q2q1| < singular_threshold.
+// Status::singular and tau = 0 when |h_q2q1| < singular_threshold sqrt(|h_q2q2 h_q1q1|).
 //   q [2]: coordinates
 //   qd [2]: rates
 //   z_des [1]: set point of z
 //   kp [1]: diagonal of Kp
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 116 mul, 80 add, 3 div, 4 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 118 mul, 80 add, 3 div, 5 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling

@@ -59,11 +59,14 @@ void christoffel_from_derivatives(const double* dH, double* gamma) {
 // (eq. 8) gives qdd_j = -(sum_{m != j} h_im qdd_m + h_i) / h_ij (eq. 9); substituted into the
 // rows r != i it leaves H~ zdd + C~ = tau~ (eq. 10) over z = q without q_j (eq. 11):
 //   H~_rm = h_rm - h_rj h_im / h_ij,   C~_r = h_r - h_rj h_i / h_ij   (r != i, m != j).
-// Singular (zeros written, no division) when |h_ij| < threshold or h_ij is not finite.
+// Singular (zeros written, no division) when |h_ij| < threshold sqrt(|h_ii h_jj|) or h_ij is not
+// finite: the coupling relative to the diagonal it couples (dimensionless, so one threshold fits
+// any units and any robot; the runtime's RecoveryController applies the same test).
 Status reduce_failed_joint(int failed, int sacrificed, const double* H, const double* h, double threshold,
                            double* H_reduced, double* C_reduced) {
   const double coupling = H[failed * dof + sacrificed];
-  if (!(std::fabs(coupling) >= threshold) || !(std::fabs(coupling) <= 1e300)) {
+  const double scale = std::sqrt(std::fabs(H[failed * dof + failed] * H[sacrificed * dof + sacrificed]));
+  if (!(std::fabs(coupling) >= threshold * scale) || !(std::fabs(coupling) <= 1e300)) {
     for (int k = 0; k < (dof - 1) * (dof - 1); ++k) H_reduced[k] = 0.0;
     for (int k = 0; k < dof - 1; ++k) C_reduced[k] = 0.0;
     return Status::singular;

@@ -21,7 +21,7 @@ inline constexpr const char* robot_name = "ur5";
 inline constexpr int dof = 6;
 inline constexpr int link_count = 6;
 inline constexpr const char* coordinate_names[dof] = {"q1", "q2", "q3", "q4", "q5", "q6"};
-inline constexpr double default_singular_threshold = 1e-09;
+inline constexpr double default_singular_threshold = 0.001;
 
 enum class Status { ok = 0, singular = 1 };
 
@@ -114,27 +114,27 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6), tau~ = torques of (q2, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq2 h_q1m / h_q1q2, C~_r = h_r - h_rq2 h_q1 / h_q1q2, h = C qd + forces. Status::singular
-// (zeros) when |h_q1q2| < singular_threshold.
+// (zeros) when |h_q1q2| < singular_threshold sqrt(|h_q1q1 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6); tau[0] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on q1 (eq.
-// 16). Status::singular and tau = 0 when |h_q1q2| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q1q2| < singular_threshold sqrt(|h_q1q1 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -151,27 +151,27 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6), tau~ = torques of (q2, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq3 h_q1m / h_q1q3, C~_r = h_r - h_rq3 h_q1 / h_q1q3, h = C qd + forces. Status::singular
-// (zeros) when |h_q1q3| < singular_threshold.
+// (zeros) when |h_q1q3| < singular_threshold sqrt(|h_q1q1 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6); tau[0] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on q1 (eq.
-// 16). Status::singular and tau = 0 when |h_q1q3| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q1q3| < singular_threshold sqrt(|h_q1q1 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -188,27 +188,27 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6), tau~ = torques of (q2, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq4 h_q1m / h_q1q4, C~_r = h_r - h_rq4 h_q1 / h_q1q4, h = C qd + forces. Status::singular
-// (zeros) when |h_q1q4| < singular_threshold.
+// (zeros) when |h_q1q4| < singular_threshold sqrt(|h_q1q1 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6); tau[0] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on q1 (eq.
-// 16). Status::singular and tau = 0 when |h_q1q4| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q1q4| < singular_threshold sqrt(|h_q1q1 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -225,27 +225,27 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6), tau~ = torques of (q2, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq5 h_q1m / h_q1q5, C~_r = h_r - h_rq5 h_q1 / h_q1q5, h = C qd + forces. Status::singular
-// (zeros) when |h_q1q5| < singular_threshold.
+// (zeros) when |h_q1q5| < singular_threshold sqrt(|h_q1q1 h_q5q5|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6); tau[0] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on q1 (eq.
-// 16). Status::singular and tau = 0 when |h_q1q5| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q1q5| < singular_threshold sqrt(|h_q1q1 h_q5q5|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -262,27 +262,27 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q1 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5), tau~ = torques of (q2, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq6 h_q1m / h_q1q6, C~_r = h_r - h_rq6 h_q1 / h_q1q6, h = C qd + forces. Status::singular
-// (zeros) when |h_q1q6| < singular_threshold.
+// (zeros) when |h_q1q6| < singular_threshold sqrt(|h_q1q1 h_q6q6|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5); tau[0] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q1 converges when the inertia does not depend on q1 (eq.
-// 16). Status::singular and tau = 0 when |h_q1q6| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q1q6| < singular_threshold sqrt(|h_q1q1 h_q6q6|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -299,27 +299,27 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6), tau~ = torques of (q1, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq1 h_q2m / h_q2q1, C~_r = h_r - h_rq1 h_q2 / h_q2q1, h = C qd + forces. Status::singular
-// (zeros) when |h_q2q1| < singular_threshold.
+// (zeros) when |h_q2q1| < singular_threshold sqrt(|h_q2q2 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6); tau[1] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on q2 (eq.
-// 16). Status::singular and tau = 0 when |h_q2q1| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q2q1| < singular_threshold sqrt(|h_q2q2 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -336,27 +336,27 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6), tau~ = torques of (q1, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq3 h_q2m / h_q2q3, C~_r = h_r - h_rq3 h_q2 / h_q2q3, h = C qd + forces. Status::singular
-// (zeros) when |h_q2q3| < singular_threshold.
+// (zeros) when |h_q2q3| < singular_threshold sqrt(|h_q2q2 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6); tau[1] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on q2 (eq.
-// 16). Status::singular and tau = 0 when |h_q2q3| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q2q3| < singular_threshold sqrt(|h_q2q2 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -373,27 +373,27 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6), tau~ = torques of (q1, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq4 h_q2m / h_q2q4, C~_r = h_r - h_rq4 h_q2 / h_q2q4, h = C qd + forces. Status::singular
-// (zeros) when |h_q2q4| < singular_threshold.
+// (zeros) when |h_q2q4| < singular_threshold sqrt(|h_q2q2 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6); tau[1] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on q2 (eq.
-// 16). Status::singular and tau = 0 when |h_q2q4| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q2q4| < singular_threshold sqrt(|h_q2q2 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -410,27 +410,27 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6), tau~ = torques of (q1, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq5 h_q2m / h_q2q5, C~_r = h_r - h_rq5 h_q2 / h_q2q5, h = C qd + forces. Status::singular
-// (zeros) when |h_q2q5| < singular_threshold.
+// (zeros) when |h_q2q5| < singular_threshold sqrt(|h_q2q2 h_q5q5|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6); tau[1] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on q2 (eq.
-// 16). Status::singular and tau = 0 when |h_q2q5| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q2q5| < singular_threshold sqrt(|h_q2q2 h_q5q5|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -447,27 +447,27 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q2 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5), tau~ = torques of (q1, q3, q4, q5, q6); H~_rm = h_rm -
 // h_rq6 h_q2m / h_q2q6, C~_r = h_r - h_rq6 h_q2 / h_q2q6, h = C qd + forces. Status::singular
-// (zeros) when |h_q2q6| < singular_threshold.
+// (zeros) when |h_q2q6| < singular_threshold sqrt(|h_q2q2 h_q6q6|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5); tau[1] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q2 converges when the inertia does not depend on q2 (eq.
-// 16). Status::singular and tau = 0 when |h_q2q6| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q2q6| < singular_threshold sqrt(|h_q2q2 h_q6q6|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -484,27 +484,27 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q4, q5, q6); H~_rm = h_rm -
 // h_rq1 h_q3m / h_q3q1, C~_r = h_r - h_rq1 h_q3 / h_q3q1, h = C qd + forces. Status::singular
-// (zeros) when |h_q3q1| < singular_threshold.
+// (zeros) when |h_q3q1| < singular_threshold sqrt(|h_q3q3 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6); tau[2] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on q3 (eq.
-// 16). Status::singular and tau = 0 when |h_q3q1| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q3q1| < singular_threshold sqrt(|h_q3q3 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -521,27 +521,27 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6), tau~ = torques of (q1, q2, q4, q5, q6); H~_rm = h_rm -
 // h_rq2 h_q3m / h_q3q2, C~_r = h_r - h_rq2 h_q3 / h_q3q2, h = C qd + forces. Status::singular
-// (zeros) when |h_q3q2| < singular_threshold.
+// (zeros) when |h_q3q2| < singular_threshold sqrt(|h_q3q3 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6); tau[2] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on q3 (eq.
-// 16). Status::singular and tau = 0 when |h_q3q2| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q3q2| < singular_threshold sqrt(|h_q3q3 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -558,27 +558,27 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6), tau~ = torques of (q1, q2, q4, q5, q6); H~_rm = h_rm -
 // h_rq4 h_q3m / h_q3q4, C~_r = h_r - h_rq4 h_q3 / h_q3q4, h = C qd + forces. Status::singular
-// (zeros) when |h_q3q4| < singular_threshold.
+// (zeros) when |h_q3q4| < singular_threshold sqrt(|h_q3q3 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6); tau[2] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on q3 (eq.
-// 16). Status::singular and tau = 0 when |h_q3q4| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q3q4| < singular_threshold sqrt(|h_q3q3 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -595,27 +595,27 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6), tau~ = torques of (q1, q2, q4, q5, q6); H~_rm = h_rm -
 // h_rq5 h_q3m / h_q3q5, C~_r = h_r - h_rq5 h_q3 / h_q3q5, h = C qd + forces. Status::singular
-// (zeros) when |h_q3q5| < singular_threshold.
+// (zeros) when |h_q3q5| < singular_threshold sqrt(|h_q3q3 h_q5q5|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6); tau[2] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on q3 (eq.
-// 16). Status::singular and tau = 0 when |h_q3q5| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q3q5| < singular_threshold sqrt(|h_q3q3 h_q5q5|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -632,27 +632,27 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q3 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5), tau~ = torques of (q1, q2, q4, q5, q6); H~_rm = h_rm -
 // h_rq6 h_q3m / h_q3q6, C~_r = h_r - h_rq6 h_q3 / h_q3q6, h = C qd + forces. Status::singular
-// (zeros) when |h_q3q6| < singular_threshold.
+// (zeros) when |h_q3q6| < singular_threshold sqrt(|h_q3q3 h_q6q6|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5); tau[2] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q3 converges when the inertia does not depend on q3 (eq.
-// 16). Status::singular and tau = 0 when |h_q3q6| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q3q6| < singular_threshold sqrt(|h_q3q3 h_q6q6|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -669,27 +669,27 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q5, q6); H~_rm = h_rm -
 // h_rq1 h_q4m / h_q4q1, C~_r = h_r - h_rq1 h_q4 / h_q4q1, h = C qd + forces. Status::singular
-// (zeros) when |h_q4q1| < singular_threshold.
+// (zeros) when |h_q4q1| < singular_threshold sqrt(|h_q4q4 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6); tau[3] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on q4 (eq.
-// 16). Status::singular and tau = 0 when |h_q4q1| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q4q1| < singular_threshold sqrt(|h_q4q4 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -706,27 +706,27 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q5, q6); H~_rm = h_rm -
 // h_rq2 h_q4m / h_q4q2, C~_r = h_r - h_rq2 h_q4 / h_q4q2, h = C qd + forces. Status::singular
-// (zeros) when |h_q4q2| < singular_threshold.
+// (zeros) when |h_q4q2| < singular_threshold sqrt(|h_q4q4 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6); tau[3] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on q4 (eq.
-// 16). Status::singular and tau = 0 when |h_q4q2| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q4q2| < singular_threshold sqrt(|h_q4q4 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -743,27 +743,27 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6), tau~ = torques of (q1, q2, q3, q5, q6); H~_rm = h_rm -
 // h_rq3 h_q4m / h_q4q3, C~_r = h_r - h_rq3 h_q4 / h_q4q3, h = C qd + forces. Status::singular
-// (zeros) when |h_q4q3| < singular_threshold.
+// (zeros) when |h_q4q3| < singular_threshold sqrt(|h_q4q4 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6); tau[3] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on q4 (eq.
-// 16). Status::singular and tau = 0 when |h_q4q3| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q4q3| < singular_threshold sqrt(|h_q4q4 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -780,27 +780,27 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q5
 // sacrificed: z = (q1, q2, q3, q4, q6), tau~ = torques of (q1, q2, q3, q5, q6); H~_rm = h_rm -
 // h_rq5 h_q4m / h_q4q5, C~_r = h_r - h_rq5 h_q4 / h_q4q5, h = C qd + forces. Status::singular
-// (zeros) when |h_q4q5| < singular_threshold.
+// (zeros) when |h_q4q5| < singular_threshold sqrt(|h_q4q4 h_q5q5|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q6); tau[3] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on q4 (eq.
-// 16). Status::singular and tau = 0 when |h_q4q5| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q4q5| < singular_threshold sqrt(|h_q4q4 h_q5q5|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -817,27 +817,27 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q4 failed (tau = 0) and q6
 // sacrificed: z = (q1, q2, q3, q4, q5), tau~ = torques of (q1, q2, q3, q5, q6); H~_rm = h_rm -
 // h_rq6 h_q4m / h_q4q6, C~_r = h_r - h_rq6 h_q4 / h_q4q6, h = C qd + forces. Status::singular
-// (zeros) when |h_q4q6| < singular_threshold.
+// (zeros) when |h_q4q6| < singular_threshold sqrt(|h_q4q4 h_q6q6|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q4, q5); tau[3] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q4 converges when the inertia does not depend on q4 (eq.
-// 16). Status::singular and tau = 0 when |h_q4q6| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q4q6| < singular_threshold sqrt(|h_q4q4 h_q6q6|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -854,27 +854,27 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q6); H~_rm = h_rm -
 // h_rq1 h_q5m / h_q5q1, C~_r = h_r - h_rq1 h_q5 / h_q5q1, h = C qd + forces. Status::singular
-// (zeros) when |h_q5q1| < singular_threshold.
+// (zeros) when |h_q5q1| < singular_threshold sqrt(|h_q5q5 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6); tau[4] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on q5 (eq.
-// 16). Status::singular and tau = 0 when |h_q5q1| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q5q1| < singular_threshold sqrt(|h_q5q5 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -891,27 +891,27 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q6); H~_rm = h_rm -
 // h_rq2 h_q5m / h_q5q2, C~_r = h_r - h_rq2 h_q5 / h_q5q2, h = C qd + forces. Status::singular
-// (zeros) when |h_q5q2| < singular_threshold.
+// (zeros) when |h_q5q2| < singular_threshold sqrt(|h_q5q5 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6); tau[4] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on q5 (eq.
-// 16). Status::singular and tau = 0 when |h_q5q2| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q5q2| < singular_threshold sqrt(|h_q5q5 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -928,27 +928,27 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q6); H~_rm = h_rm -
 // h_rq3 h_q5m / h_q5q3, C~_r = h_r - h_rq3 h_q5 / h_q5q3, h = C qd + forces. Status::singular
-// (zeros) when |h_q5q3| < singular_threshold.
+// (zeros) when |h_q5q3| < singular_threshold sqrt(|h_q5q5 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6); tau[4] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on q5 (eq.
-// 16). Status::singular and tau = 0 when |h_q5q3| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q5q3| < singular_threshold sqrt(|h_q5q5 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -965,27 +965,27 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q5 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6), tau~ = torques of (q1, q2, q3, q4, q6); H~_rm = h_rm -
 // h_rq4 h_q5m / h_q5q4, C~_r = h_r - h_rq4 h_q5 / h_q5q4, h = C qd + forces. Status::singular
-// (zeros) when |h_q5q4| < singular_threshold.
+// (zeros) when |h_q5q4| < singular_threshold sqrt(|h_q5q5 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6); tau[4] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q5 converges when the inertia does not depend on q5 (eq.
-// 16). Status::singular and tau = 0 when |h_q5q4| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q5q4| < singular_threshold sqrt(|h_q5q5 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1002,27 +1002,27 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q1
 // sacrificed: z = (q2, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q5); H~_rm = h_rm -
 // h_rq1 h_q6m / h_q6q1, C~_r = h_r - h_rq1 h_q6 / h_q6q1, h = C qd + forces. Status::singular
-// (zeros) when |h_q6q1| < singular_threshold.
+// (zeros) when |h_q6q1| < singular_threshold sqrt(|h_q6q6 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q2, q3, q4, q5, q6); tau[5] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on q6 (eq.
-// 16). Status::singular and tau = 0 when |h_q6q1| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q6q1| < singular_threshold sqrt(|h_q6q6 h_q1q1|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1039,27 +1039,27 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q2
 // sacrificed: z = (q1, q3, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q5); H~_rm = h_rm -
 // h_rq2 h_q6m / h_q6q2, C~_r = h_r - h_rq2 h_q6 / h_q6q2, h = C qd + forces. Status::singular
-// (zeros) when |h_q6q2| < singular_threshold.
+// (zeros) when |h_q6q2| < singular_threshold sqrt(|h_q6q6 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q3, q4, q5, q6); tau[5] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on q6 (eq.
-// 16). Status::singular and tau = 0 when |h_q6q2| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q6q2| < singular_threshold sqrt(|h_q6q6 h_q2q2|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1076,27 +1076,27 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q3
 // sacrificed: z = (q1, q2, q4, q5, q6), tau~ = torques of (q1, q2, q3, q4, q5); H~_rm = h_rm -
 // h_rq3 h_q6m / h_q6q3, C~_r = h_r - h_rq3 h_q6 / h_q6q3, h = C qd + forces. Status::singular
-// (zeros) when |h_q6q3| < singular_threshold.
+// (zeros) when |h_q6q3| < singular_threshold sqrt(|h_q6q6 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q4, q5, q6); tau[5] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on q6 (eq.
-// 16). Status::singular and tau = 0 when |h_q6q3| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q6q3| < singular_threshold sqrt(|h_q6q6 h_q3q3|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1113,27 +1113,27 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 // Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint q6 failed (tau = 0) and q4
 // sacrificed: z = (q1, q2, q3, q5, q6), tau~ = torques of (q1, q2, q3, q4, q5); H~_rm = h_rm -
 // h_rq4 h_q6m / h_q6q4, C~_r = h_r - h_rq4 h_q6 / h_q6q4, h = C qd + forces. Status::singular
-// (zeros) when |h_q6q4| < singular_threshold.
+// (zeros) when |h_q6q4| < singular_threshold sqrt(|h_q6q6 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 493 mul, 355 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 495 mul, 355 add, 5 div, 19 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
 // C~ + H~ (Kp (z_des - z) - Kd zdot), z = (q1, q2, q3, q5, q6); tau[5] = 0. Applied to the robot it
 // gives zdd = Kp (z_des - z) - Kd zdot; q_q6 converges when the inertia does not depend on q6 (eq.
-// 16). Status::singular and tau = 0 when |h_q6q4| < singular_threshold.
+// 16). Status::singular and tau = 0 when |h_q6q4| < singular_threshold sqrt(|h_q6q6 h_q4q4|).
 //   q [6]: coordinates
 //   qd [6]: rates
 //   z_des [5]: set point of z
 //   kp [5]: diagonal of Kp
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
-//   singular_threshold: |h_ij| below it: Status::singular, tau = 0
-// Operations: 528 mul, 390 add, 5 div, 18 calls
+//   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
+// Operations: 530 mul, 390 add, 5 div, 19 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling

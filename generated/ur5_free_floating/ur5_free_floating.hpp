@@ -27,7 +27,7 @@ inline constexpr int dof = 6;
 inline constexpr int link_count = 6;
 inline constexpr const char* coordinate_names[dof] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
 inline constexpr int base_twist_dim = 6;
-inline constexpr double default_singular_threshold = 1e-09;
+inline constexpr double default_singular_threshold = 0.001;
 
 enum class Status { ok = 0, singular = 1 };
 

@@ -1,4 +1,5 @@
-// ur5_free_floating: the runtime's KernelTable (default Parameters). Generated from
+// ur5_free_floating: the runtime's KernelTable, every kernel of runtime/model/kernel_catalogue.def
+// this robot has, with the design parameters passed as an array. Generated from
 // robots/ur5_free_floating.yaml; do not edit.
 #include "ur5_free_floating.hpp"
 #include "runtime/model/kernel_table.hpp"
@@ -9,19 +10,33 @@ const runtime::KernelTable& kernel_table();
 
 namespace {
 
-void table_mass_matrix(const double* q, double* H) { mass_matrix(q, H); }
-void table_bias(const double* q, const double* qd, double* b) { bias(q, qd, b); }
-void table_coriolis_matrix(const double* q, const double* qd, double* C) { coriolis_matrix(q, qd, C); }
-void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau) { inverse_dynamics(q, qd, qdd, tau); }
-runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd) { return forward_dynamics(q, qd, tau, qdd) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
-double table_kinetic_energy(const double* q, const double* qd) { return kinetic_energy(q, qd); }
-void table_base_velocity(const double* q, const double* qd, double* omega0, double* v0) { base_velocity(q, qd, omega0, v0); }
-void table_link_origins(const double* q, double* origins) { link_origins(q, origins); }
-void table_end_effector(const double* q, double* x) { end_effector(q, x); }
-void table_end_effector_jacobian(const double* q, double* J) { end_effector_jacobian(q, J); }
-void table_base_cm_from_system_cm(const double* q, double* r) { base_cm_from_system_cm(q, r); }
-void table_full_mass_matrix(const double* q, double* H) { full_mass_matrix(q, H); }
-void table_generalized_jacobian(const double* q, double* J) { generalized_jacobian(q, J); }
+// Design parameters in the order of Parameters' fields; the runtime passes their values as an array
+// (nullptr: the description's defaults).
+constexpr int parameter_count = 1;
+const char* const parameter_names[parameter_count] = {"d3"};
+const double parameter_defaults[parameter_count] = {Parameters{}.d3};
+
+Parameters parameters_from(const double* p) {
+  Parameters v;
+  if (p) {
+    v.d3 = p[0];
+  }
+  return v;
+}
+
+void table_mass_matrix(const double* q, double* H, const double* p) { mass_matrix(q, H, parameters_from(p)); }
+void table_bias(const double* q, const double* qd, double* b, const double* p) { bias(q, qd, b, parameters_from(p)); }
+void table_coriolis_matrix(const double* q, const double* qd, double* C, const double* p) { coriolis_matrix(q, qd, C, parameters_from(p)); }
+void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const double* p) { inverse_dynamics(q, qd, qdd, tau, parameters_from(p)); }
+runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const double* p) { return forward_dynamics(q, qd, tau, qdd, parameters_from(p)) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+double table_kinetic_energy(const double* q, const double* qd, const double* p) { return kinetic_energy(q, qd, parameters_from(p)); }
+void table_full_mass_matrix(const double* q, double* Hf, const double* p) { full_mass_matrix(q, Hf, parameters_from(p)); }
+void table_base_velocity(const double* q, const double* qd, double* omega0, double* v0, const double* p) { base_velocity(q, qd, omega0, v0, parameters_from(p)); }
+void table_generalized_jacobian(const double* q, double* J, const double* p) { generalized_jacobian(q, J, parameters_from(p)); }
+void table_end_effector(const double* q, double* x, const double* p) { end_effector(q, x, parameters_from(p)); }
+void table_end_effector_jacobian(const double* q, double* J, const double* p) { end_effector_jacobian(q, J, parameters_from(p)); }
+void table_link_origins(const double* q, double* origins, const double* p) { link_origins(q, origins, parameters_from(p)); }
+void table_base_cm_from_system_cm(const double* q, double* r, const double* p) { base_cm_from_system_cm(q, r, parameters_from(p)); }
 
 }  // namespace
 
@@ -35,19 +50,22 @@ const runtime::KernelTable& kernel_table() {
     t.base = runtime::BaseKind::free_floating;
     t.link_count = link_count;
     t.base_twist_dim = base_twist_dim;
+    t.parameter_count = parameter_count;
+    t.parameter_names = parameter_names;
+    t.parameter_defaults = parameter_defaults;
     t.mass_matrix = &table_mass_matrix;
     t.bias = &table_bias;
     t.coriolis_matrix = &table_coriolis_matrix;
     t.inverse_dynamics = &table_inverse_dynamics;
     t.forward_dynamics = &table_forward_dynamics;
     t.kinetic_energy = &table_kinetic_energy;
+    t.full_mass_matrix = &table_full_mass_matrix;
     t.base_velocity = &table_base_velocity;
-    t.link_origins = &table_link_origins;
+    t.generalized_jacobian = &table_generalized_jacobian;
     t.end_effector = &table_end_effector;
     t.end_effector_jacobian = &table_end_effector_jacobian;
+    t.link_origins = &table_link_origins;
     t.base_cm_from_system_cm = &table_base_cm_from_system_cm;
-    t.full_mass_matrix = &table_full_mass_matrix;
-    t.generalized_jacobian = &table_generalized_jacobian;
     return t;
   }();
   return table;

@@ -4,6 +4,7 @@
 // file). A run stopped early (singular controller, diverging motion) still writes the rows
 // so far, prints why, and exits with status 3.
 #include "generator/cli/cli_common.hpp"
+#include "generated/registry.hpp"
 #include "runtime/scenario/scenario.hpp"
 
 #include <fmt/format.h>
@@ -59,7 +60,8 @@ class Progress {
 };
 
 int run_simulate(const SimulateOptions& o) {
-  runtime::Scenario scenario = runtime::load_scenario(o.scenario);
+  runtime::Scenario scenario = runtime::load_scenario(
+      o.scenario, [](const std::string& name) { return generated::builtin_registry().find(name); });
   runtime::RobotModel model(*scenario.kernels);
   std::unique_ptr<runtime::Controller> controller = runtime::make_controller(scenario, model);
   runtime::Simulator simulator(model, *controller, scenario.setup);

@@ -41,7 +41,8 @@ KernelArgument out(const std::string& name, int rows, int cols, const std::strin
 KernelArgument scalar(const std::string& name, const std::string& doc) { return {Kind::scalar, name, 0, 0, doc}; }
 KernelArgument parameters() { return {Kind::parameters, "p", 0, 0, ""}; }
 KernelArgument threshold() {
-  return {Kind::threshold, "singular_threshold", 0, 0, "|h_ij| below it: Status::singular, tau = 0"};
+  return {Kind::threshold, "singular_threshold", 0, 0,
+          "|h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros"};
 }
 
 // Lagrangian bias from the generalized momentum p = H qd: b = Hdot qd - dT/dq with
@@ -861,7 +862,7 @@ void Builder::build_failure_recovery() {
           "Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint {0} failed (tau = 0) and {1} "
           "sacrificed: z = ({2}), tau~ = torques of ({3}); H~_rm = h_rm - h_r{1} h_{0}m / h_{0}{1}, "
           "C~_r = h_r - h_r{1} h_{0} / h_{0}{1}, h = C qd + forces. Status::singular (zeros) when |h_{0}{1}| < "
-          "singular_threshold.",
+          "singular_threshold sqrt(|h_{0}{0} h_{1}{1}|).",
           pair.failed_name, pair.sacrificed_name, z_names, rows);
       k.args = {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), out("H_reduced", m, m, "H~ (not symmetric)"),
                 out("C_reduced", m, 1, "C~"), parameters(), threshold()};
@@ -870,7 +871,8 @@ void Builder::build_failure_recovery() {
                            pair.failed, pair.sacrificed);
       k.count = dynamics + extra;
       k.count.divisions += m;
-      k.count.multiplications += m * m + m;
+      k.count.multiplications += m * m + m + 2;  // + the relative singular test
+      k.count.function_calls += 1;
       k.count.additions += m * m + m;
       result_.kernels.push_back(k);
     }
@@ -882,7 +884,7 @@ void Builder::build_failure_recovery() {
           "Failure-recovery computed torque (paper 1 eq. 12) with joint {0} failed and {1} sacrificed: "
           "tau~ = C~ + H~ (Kp (z_des - z) - Kd zdot), z = ({2}); tau[{3}] = 0. Applied to the robot it gives "
           "zdd = Kp (z_des - z) - Kd zdot; q_{0} converges when the inertia does not depend on {0} (eq. 16). "
-          "Status::singular and tau = 0 when |h_{0}{1}| < singular_threshold.",
+          "Status::singular and tau = 0 when |h_{0}{1}| < singular_threshold sqrt(|h_{0}{0} h_{1}{1}|).",
           pair.failed_name, pair.sacrificed_name, z_names, pair.failed);
       k.args = {in("q", n_, 1, "coordinates"), in("qd", n_, 1, "rates"), in("z_des", m, 1, "set point of z"),
                 in("kp", m, 1, "diagonal of Kp"), in("kd", m, 1, "diagonal of Kd"),

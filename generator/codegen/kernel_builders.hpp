@@ -32,7 +32,9 @@ struct GenerateOptions {
   // chains only (dynamics_only_applies).
   enum class Kernels { all, dynamics };
   Kernels kernels = Kernels::all;
-  double default_singular_threshold = 1e-9;          // |h_ij| below it: Status::singular
+  // The recovery law's singular test, relative: |h_ij| < threshold sqrt(|h_ii h_jj|) gives
+  // Status::singular. The default is RecoveryController's (runtime/control/recovery_controller.hpp).
+  double default_singular_threshold = 1e-3;
 };
 
 struct FailurePair {

@@ -12,7 +12,7 @@
 
 namespace recoverdyn::codegen {
 
-// Source text. Requires `dof` (and, for the free-floating blocks, `base_dim` and `full_dim`)
+// Source text (generator/codegen/support/*.inc, embedded at build time). Requires `dof` (and, for the free-floating blocks, `base_dim` and `full_dim`)
 // as constexpr ints and `Status` in scope.
 std::string ldlt_source();
 std::string free_floating_source();        // eliminate_base, reduced_inertia_derivative, base_definite

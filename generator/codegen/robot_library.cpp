@@ -1,6 +1,8 @@
 #include "generator/codegen/robot_library.hpp"
 
+#include "generator/codegen/catalogue.hpp"
 #include "generator/codegen/cpp_writer.hpp"
+#include "generator/codegen/kernel_table_emitter.hpp"
 #include "generator/codegen/straight_line_program.hpp"
 #include "generator/dynamics/symbolic_dynamics.hpp"
 
@@ -8,6 +10,7 @@
 
 #include <chrono>
 #include <sstream>
+#include <stdexcept>
 
 namespace recoverdyn::codegen {
 
@@ -106,72 +109,13 @@ std::string eigen_file(const RobotKernels& k, const std::string& ns, const std::
   return s;
 }
 
-bool has_kernel(const RobotKernels& k, const std::string& name) {
-  for (const auto& kernel : k.kernels)
-    if (kernel.name == name) return true;
-  return false;
-}
-
-std::string kernel_table_file(const RobotDescription& robot, const RobotKernels& k, const std::string& ns,
-                              const std::string& label) {
-  std::string s = comment_block(ns + ": the runtime's KernelTable (default Parameters). Generated from " + label +
-                                "; do not edit.");
-  s += fmt::format("#include \"{0}.hpp\"\n#include \"runtime/model/kernel_table.hpp\"\n\n"
-                   "namespace recoverdyn::generated::{0} {{\n\nconst runtime::KernelTable& kernel_table();\n\n"
-                   "namespace {{\n\n",
-                   ns);
-  struct Entry {
-    std::string field, signature, call, return_type;
-  };
-  std::vector<Entry> entries = {
-      {"mass_matrix", "const double* q, double* H", "mass_matrix(q, H)", "void"},
-      {"bias", "const double* q, const double* qd, double* b", "bias(q, qd, b)", "void"},
-      {"coriolis_matrix", "const double* q, const double* qd, double* C", "coriolis_matrix(q, qd, C)", "void"},
-      {"gravity", "const double* q, double* g", "gravity(q, g)", "void"},
-      {"inverse_dynamics", "const double* q, const double* qd, const double* qdd, double* tau",
-       "inverse_dynamics(q, qd, qdd, tau)", "void"},
-      {"forward_dynamics", "const double* q, const double* qd, const double* tau, double* qdd",
-       "forward_dynamics(q, qd, tau, qdd)", "runtime::KernelStatus"},
-      {"kinetic_energy", "const double* q, const double* qd", "kinetic_energy(q, qd)", "double"},
-      {"potential_energy", "const double* q", "potential_energy(q)", "double"},
-      {"base_velocity", "const double* q, const double* qd, double* omega0, double* v0", "base_velocity(q, qd, omega0, v0)",
-       "void"},
-      {"link_origins", "const double* q, double* origins", "link_origins(q, origins)", "void"},
-      {"end_effector", "const double* q, double* x", "end_effector(q, x)", "void"},
-      {"end_effector_jacobian", "const double* q, double* J", "end_effector_jacobian(q, J)", "void"},
-      {"base_cm_from_system_cm", "const double* q, double* r", "base_cm_from_system_cm(q, r)", "void"},
-      {"full_mass_matrix", "const double* q, double* H", "full_mass_matrix(q, H)", "void"},
-      {"spring_force", "const double* q, double* f", "spring_force(q, f)", "void"},
-      {"damping_force", "const double* qd, double* f", "damping_force(qd, f)", "void"},
-      {"motor_input", "double* N", "motor_input(N)", "void"},
-      {"generalized_jacobian", "const double* q, double* J", "generalized_jacobian(q, J)", "void"},
-  };
-  std::string fill;
-  for (const auto& e : entries) {
-    if (!has_kernel(k, e.field)) continue;
-    std::string body;
-    if (e.return_type == "void")
-      body = e.call + ";";
-    else if (e.return_type == "double")
-      body = "return " + e.call + ";";
-    else
-      body = "return " + e.call + " == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular;";
-    s += fmt::format("{} table_{}({}) {{ {} }}\n", e.return_type, e.field, e.signature, body);
-    fill += fmt::format("    t.{0} = &table_{0};\n", e.field);
+// Every public kernel is its catalogue row, argument for argument (the runtime table and the
+// adapter are printed from the rows, the declarations from the kernels).
+void check_catalogue(const RobotKernels& k, const RobotSizes& sizes) {
+  for (const auto& kernel : k.kernels) {
+    const std::string mismatch = catalogue_mismatch(kernel, sizes, k.failure_pairs);
+    if (!mismatch.empty()) throw std::logic_error("codegen: " + kernel.name + " disagrees with the catalogue: " + mismatch);
   }
-  const char* base = robot.base.mode == BaseMode::fixed                 ? "fixed"
-                     : robot.base.mode == BaseMode::free_floating       ? "free_floating"
-                     : robot.base.mode == BaseMode::attitude_controlled ? "attitude_controlled"
-                                                                        : "floating";
-  s += "\n}  // namespace\n\nconst runtime::KernelTable& kernel_table() {\n"
-       "  static const runtime::KernelTable table = [] {\n    runtime::KernelTable t;\n"
-       "    t.name = robot_name;\n    t.dof = dof;\n    t.coordinate_names = coordinate_names;\n";
-  s += fmt::format("    t.planar = {};\n    t.base = runtime::BaseKind::{};\n    t.link_count = link_count;\n",
-                   robot.geometry == Geometry::planar ? "true" : "false", base);
-  if (k.free_floating) s += "    t.base_twist_dim = base_twist_dim;\n";
-  if (k.flexible) s += fmt::format("    t.motor_count = {};\n", robot.links.size());
-  s += fill + "    return t;\n  }();\n  return table;\n}\n\n}  // namespace recoverdyn::generated::" + ns + "\n";
-  return s;
 }
 
 }  // namespace
@@ -187,6 +131,7 @@ GeneratedLibrary generate_robot_library(const RobotDescription& robot, const std
                            ? kinematic_dynamics(robot)
                            : derive_dynamics(robot);
   RobotKernels k = build_kernels(d, options);
+  check_catalogue(k, robot_sizes(robot, k, static_cast<int>(d.dof()), static_cast<int>(d.kinematics.bodies.size()) - 1));
   const clock::time_point built = clock::now();
   GeneratedLibrary lib;
   lib.robot = identifier(robot.name);
@@ -194,7 +139,7 @@ GeneratedLibrary generate_robot_library(const RobotDescription& robot, const std
   lib.files.push_back({ns + ".hpp", header_file(robot, d, k, ns, source_label, options.default_singular_threshold)});
   lib.files.push_back({ns + ".cpp", source_file(k, ns, source_label)});
   lib.files.push_back({ns + "_eigen.hpp", eigen_file(k, ns, source_label)});
-  lib.files.push_back({ns + "_kernel_table.cpp", kernel_table_file(robot, k, ns, source_label)});
+  lib.files.push_back({ns + "_kernel_table.cpp", kernel_table_source(robot, k, ns, source_label)});
   for (const auto& kernel : k.kernels) lib.kernels.push_back({kernel.name, kernel.count});
   lib.failure_pairs = k.failure_pairs.size();
   const ProgramTiming& after = program_timing();

@@ -3,7 +3,7 @@
 //                          library only, with std::array overloads
 //   NAME.cpp               the kernels
 //   NAME_eigen.hpp         optional Eigen::Matrix overloads (include after Eigen)
-//   NAME_kernel_table.cpp  the runtime's KernelTable for this robot (default Parameters)
+//   NAME_kernel_table.cpp  the runtime's KernelTable for this robot (kernel_table_emitter.hpp)
 // Deterministic: the same description and generator give byte-identical files.
 #pragma once
 
@@ -43,8 +43,8 @@ struct GeneratedLibrary {
 GeneratedLibrary generate_robot_library(const RobotDescription& robot, const std::string& source_label,
                                         const GenerateOptions& options = {});
 
-// generated/registry.cpp: recoverdyn::runtime::kernel_registry() over the given robots
-// (sorted by name, duplicates removed).
+// generated/registry.cpp: recoverdyn::generated::builtin_robots() (generated/registry.hpp) over
+// the given robots (sorted by name, duplicates removed).
 std::string registry_source(std::vector<std::string> robot_names);
 
 }  // namespace recoverdyn::codegen

@@ -1,12 +1,11 @@
 // The runtime's view of one generated robot: plain function pointers to the emitted kernels
-// (which themselves are free functions with no virtual calls and no heap). generated/registry.cpp
-// (emitted by `recoverdyn generate --registry`) lists every robot committed in generated/.
-// All matrices are row-major; kernels use the description's default parameters.
+// (which themselves are free functions with no virtual calls and no heap). The kernel fields
+// follow from runtime/model/kernel_catalogue.def, the one list the generator also emits the
+// headers and the <robot>_kernel_table.cpp adapters from. A robot is a table the runtime is
+// handed (runtime::KernelRegistry); the runtime never includes or links generated code.
+// All matrices are row-major. Every kernel takes the design parameters last as `p`:
+// parameter_count values in parameter_names order (nullptr: the description's defaults).
 #pragma once
-
-#include <cstddef>
-#include <string>
-#include <vector>
 
 namespace recoverdyn::runtime {
 
@@ -17,6 +16,32 @@ enum class KernelStatus { ok = 0, singular = 1 };
 // fixed), so base_cm_from_system_cm places the base, and there is no base_velocity map.
 enum class BaseKind { fixed, floating, free_floating, attitude_controlled };
 
+// Argument and result spelling of the catalogue rows in the runtime.
+#define KERNEL_IN(name, rows, cols, doc) const double* name
+#define KERNEL_OUT(name, rows, cols, doc) double* name
+#define KERNEL_SCALAR(name, doc) double name
+#define KERNEL_PARAMETERS const double* p
+#define KERNEL_THRESHOLD double singular_threshold
+#define RECOVERDYN_RESULT_void void
+#define RECOVERDYN_RESULT_double double
+#define RECOVERDYN_RESULT_status KernelStatus
+#define RECOVERDYN_FIELD_table(name, result, arguments) RECOVERDYN_RESULT_##result(*name) arguments = nullptr;
+#define RECOVERDYN_FIELD_header(name, result, arguments)
+
+// Paper 1 failure recovery for one coupled pair: joint `failed` has lost its torque, joint
+// `sacrificed` drives it through the inertia coupling h_ij (eqs. 9-12). The recovery law's
+// singular test is relative, |h_ij| < singular_threshold sqrt(|h_ii h_jj|) (eq. 9 divides by
+// h_ij), the same test RecoveryController applies; Status::singular writes zeros.
+struct RecoveryKernels {
+  int failed = -1, sacrificed = -1;  // coordinate indices
+#define RECOVERDYN_KERNEL(scope, name, result, arguments, doc)
+#define RECOVERDYN_PAIR_KERNEL(scope, name, joint_word, result, arguments, doc) \
+  RECOVERDYN_FIELD_##scope(name, result, arguments)
+#include "runtime/model/kernel_catalogue.def"
+#undef RECOVERDYN_KERNEL
+#undef RECOVERDYN_PAIR_KERNEL
+};
+
 struct KernelTable {
   const char* name = nullptr;               // robot name (description's `robot`)
   int dof = 0;                              // rows of H
@@ -24,58 +49,43 @@ struct KernelTable {
   bool planar = false;
   BaseKind base = BaseKind::fixed;
   int link_count = 0;                       // bodies after the base
-
-  // H(q) (dof x dof), bias b = C(q,qd) qd, gravity g(q) (nullptr when the robot has none).
-  void (*mass_matrix)(const double* q, double* H) = nullptr;
-  void (*bias)(const double* q, const double* qd, double* b) = nullptr;
-  void (*coriolis_matrix)(const double* q, const double* qd, double* C) = nullptr;
-  void (*gravity)(const double* q, double* g) = nullptr;
-  // tau = H qdd + b (+ g)
-  void (*inverse_dynamics)(const double* q, const double* qd, const double* qdd, double* tau) = nullptr;
-  // qdd = H^-1 (tau - b - g); singular when H is not positive definite numerically.
-  KernelStatus (*forward_dynamics)(const double* q, const double* qd, const double* tau, double* qdd) = nullptr;
-  double (*kinetic_energy)(const double* q, const double* qd) = nullptr;
-  double (*potential_energy)(const double* q) = nullptr;  // nullptr without gravity
-
-  // Free-floating only: base angular velocity (planar 1, spatial 3) and base-CM linear velocity
-  // (planar 2, spatial 3), both in the base frame, from momentum conservation.
-  void (*base_velocity)(const double* q, const double* qd, double* omega0, double* v0) = nullptr;
-  // Positions in the base frame (fixed base: the world frame) of every link-frame origin
-  // (link_count x 3, row-major) and of the end effector (3).
-  void (*link_origins)(const double* q, double* origins) = nullptr;
-  void (*end_effector)(const double* q, double* x) = nullptr;
-  void (*end_effector_jacobian)(const double* q, double* J) = nullptr;  // 3 x dof (base at rest)
-  // Free-floating only: CM of the base body relative to the system CM, base frame (3), so that
-  // inertial positions are r = R0 (p_base_frame + base_cm_offset).
-  void (*base_cm_from_system_cm)(const double* q, double* r) = nullptr;
-
-  // Added by the runtime (issue 5). Free-floating only: the full floating-base mass matrix before
-  // the base is eliminated, base twist first (planar vx, vy, w; spatial v(3), w(3); base-CM
-  // velocity and base angular velocity in the base frame), then the joints; size
-  // (base_twist_dim + dof)^2, row-major. Its base rows times (v0, w0, qd) are the system's linear
-  // and angular momentum (about the base CM, base axes): the simulator's momentum monitor uses it
-  // as a check that is independent of base_velocity. nullptr: that monitor is not reported.
+  // Free-floating: base twist components of full_mass_matrix (planar 3, spatial 6).
   int base_twist_dim = 0;
-  void (*full_mass_matrix)(const double* q, double* H) = nullptr;
+  // Flexible joints (paper 2): coordinates [base..., q, theta_m], equations of motion
+  // H Theta_dd + C Theta_d + spring_force + damping_force = N tau_motor (eqs. 19b, 21b, 23, 27);
+  // forward/inverse dynamics then include the spring and damper forces and `tau` is N tau_motor
+  // (+ the wheel torque on theta0 for attitude-controlled bases). Columns of N.
+  int motor_count = 0;
 
-  // Added for flexible joints (paper 2, issue 6). Coordinates are [base..., q, theta_m] and the
-  // equations of motion H Theta_dd + C Theta_d + spring_force + damping_force = N tau_motor
-  // (eqs. 19b, 21b, 23, 27). With these kernels present, forward_dynamics / inverse_dynamics
-  // include the spring and damper forces (the generated ones do), and `tau` there is the
-  // generalized force N tau_motor (+ the wheel torque on theta0 for attitude-controlled bases).
-  int motor_count = 0;                                             // columns of N
-  void (*spring_force)(const double* q, double* f) = nullptr;      // dV_el/dTheta (eq. 16a), dof
-  void (*damping_force)(const double* qd, double* f) = nullptr;    // dD/dTheta_dot (eq. 16b), dof
-  void (*motor_input)(double* N) = nullptr;                        // dof x motor_count (eq. 19c)
-  // Free-floating: the generalized Jacobian J* (3 x dof, base-frame components of the inertial
-  // end-effector velocity relative to the system CM, zero momentum). nullptr: the runtime takes
-  // finite differences of the inertial end-effector position.
-  void (*generalized_jacobian)(const double* q, double* J) = nullptr;
+  // Design parameters (the description's symbols): names and default values; kernels take
+  // parameter_count values in this order.
+  int parameter_count = 0;
+  const char* const* parameter_names = nullptr;
+  const double* parameter_defaults = nullptr;
+
+  // The kernels of the catalogue (nullptr where the robot has none; see kernel_catalogue.def
+  // for each one's meaning). Optional ones the runtime fills in: forward_dynamics and
+  // kinetic_energy from H and b; generalized_jacobian by finite differences.
+#define RECOVERDYN_KERNEL(scope, name, result, arguments, doc) RECOVERDYN_FIELD_##scope(name, result, arguments)
+#define RECOVERDYN_PAIR_KERNEL(scope, name, joint_word, result, arguments, doc)
+#include "runtime/model/kernel_catalogue.def"
+#undef RECOVERDYN_KERNEL
+#undef RECOVERDYN_PAIR_KERNEL
+
+  // Failure-recovery kernels, one entry per coupled (failed, sacrificed) pair.
+  int recovery_count = 0;
+  const RecoveryKernels* recovery = nullptr;
 };
 
-// Every generated robot linked into this binary.
-const std::vector<const KernelTable*>& kernel_registry();
-// nullptr when no robot of that name is linked.
-const KernelTable* find_kernels(const std::string& name);
+#undef KERNEL_IN
+#undef KERNEL_OUT
+#undef KERNEL_SCALAR
+#undef KERNEL_PARAMETERS
+#undef KERNEL_THRESHOLD
+#undef RECOVERDYN_RESULT_void
+#undef RECOVERDYN_RESULT_double
+#undef RECOVERDYN_RESULT_status
+#undef RECOVERDYN_FIELD_table
+#undef RECOVERDYN_FIELD_header
 
 }  // namespace recoverdyn::runtime

@@ -29,6 +29,41 @@ RobotModel::RobotModel(const KernelTable& table) : table_(&table) {
     need(2 * table.motor_count <= table.dof, "2 motor_count <= dof (coordinates q and theta_m)");
   }
   for (int i = 0; i < table.dof; ++i) names_.emplace_back(table.coordinate_names[i]);
+  need(table.parameter_count == 0 || (table.parameter_names && table.parameter_defaults),
+       "parameter_names and parameter_defaults (design parameters)");
+  for (int k = 0; k < table.parameter_count; ++k) {
+    parameter_names_.emplace_back(table.parameter_names[k]);
+    parameter_values_.push_back(table.parameter_defaults[k]);
+  }
+}
+
+void RobotModel::set_parameter(const std::string& name, double value) {
+  for (std::size_t k = 0; k < parameter_names_.size(); ++k)
+    if (parameter_names_[k] == name) {
+      parameter_values_[k] = value;
+      return;
+    }
+  std::string known;
+  for (const auto& n : parameter_names_) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("robot '" + name_ + "' has no design parameter '" + name + "' (parameters: " +
+                              (known.empty() ? "none" : known) + ")");
+}
+
+const RecoveryKernels* RobotModel::recovery_kernel(int failed, int sacrificed) const {
+  for (int k = 0; k < table_->recovery_count; ++k)
+    if (table_->recovery[k].failed == failed && table_->recovery[k].sacrificed == sacrificed) return &table_->recovery[k];
+  return nullptr;
+}
+
+KernelStatus RobotModel::failure_recovery_torque(const RecoveryKernels& kernels, const Vector& q, const Vector& qd,
+                                                 const Vector& z_des, const Vector& kp, const Vector& kd,
+                                                 double singular_threshold, Vector& tau) const {
+  const Eigen::Index reduced = dof() - 1;
+  if (!kernels.failure_recovery_torque || z_des.size() != reduced || kp.size() != reduced || kd.size() != reduced)
+    throw std::invalid_argument("robot '" + name_ + "': failure-recovery kernel missing or gains not of size dof - 1");
+  tau.resize(dof());
+  return kernels.failure_recovery_torque(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), parameter_data(),
+                                         singular_threshold);
 }
 
 int RobotModel::index_of(const std::string& coordinate) const {
@@ -39,26 +74,26 @@ int RobotModel::index_of(const std::string& coordinate) const {
 
 Matrix RobotModel::mass_matrix(const Vector& q) const {
   Matrix H(dof(), dof());
-  table_->mass_matrix(q.data(), H.data());
+  table_->mass_matrix(q.data(), H.data(), parameter_data());
   return H;
 }
 
 Vector RobotModel::bias(const Vector& q, const Vector& qd) const {
   Vector b(dof());
-  table_->bias(q.data(), qd.data(), b.data());
+  table_->bias(q.data(), qd.data(), b.data(), parameter_data());
   return b;
 }
 
 Vector RobotModel::gravity(const Vector& q) const {
   Vector g = Vector::Zero(dof());
-  if (table_->gravity) table_->gravity(q.data(), g.data());
+  if (table_->gravity) table_->gravity(q.data(), g.data(), parameter_data());
   return g;
 }
 
 std::optional<Vector> RobotModel::forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const {
   Vector qdd(dof());
   if (table_->forward_dynamics) {
-    if (table_->forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data()) != KernelStatus::ok) return std::nullopt;
+    if (table_->forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), parameter_data()) != KernelStatus::ok) return std::nullopt;
     return qdd;
   }
   // H is symmetric positive definite for any physical configuration: Cholesky (LLT) both
@@ -70,19 +105,19 @@ std::optional<Vector> RobotModel::forward_dynamics(const Vector& q, const Vector
 }
 
 double RobotModel::kinetic_energy(const Vector& q, const Vector& qd) const {
-  if (table_->kinetic_energy) return table_->kinetic_energy(q.data(), qd.data());
+  if (table_->kinetic_energy) return table_->kinetic_energy(q.data(), qd.data(), parameter_data());
   return 0.5 * qd.dot(mass_matrix(q) * qd);
 }
 
 double RobotModel::potential_energy(const Vector& q) const {
-  return table_->potential_energy ? table_->potential_energy(q.data()) : 0.0;
+  return table_->potential_energy ? table_->potential_energy(q.data(), parameter_data()) : 0.0;
 }
 
 BaseVelocity RobotModel::base_velocity(const Vector& q, const Vector& qd) const {
   BaseVelocity v;
   if (!free_floating()) return v;
   double w[3] = {0, 0, 0}, lin[3] = {0, 0, 0};
-  table_->base_velocity(q.data(), qd.data(), w, lin);
+  table_->base_velocity(q.data(), qd.data(), w, lin, parameter_data());
   v.angular = Eigen::Vector3d(w[0], planar() ? 0.0 : w[1], planar() ? 0.0 : w[2]);
   v.linear = Eigen::Vector3d(lin[0], lin[1], planar() ? 0.0 : lin[2]);
   return v;
@@ -91,38 +126,38 @@ BaseVelocity RobotModel::base_velocity(const Vector& q, const Vector& qd) const 
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> RobotModel::link_origins(const Vector& q) const {
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> p =
       Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(link_count(), 3);
-  if (table_->link_origins && link_count() > 0) table_->link_origins(q.data(), p.data());
+  if (table_->link_origins && link_count() > 0) table_->link_origins(q.data(), p.data(), parameter_data());
   return p;
 }
 
 Eigen::Vector3d RobotModel::end_effector(const Vector& q) const {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
-  table_->end_effector(q.data(), x.data());
+  table_->end_effector(q.data(), x.data(), parameter_data());
   return x;
 }
 
 Eigen::Vector3d RobotModel::base_cm_from_system_cm(const Vector& q) const {
   Eigen::Vector3d r = Eigen::Vector3d::Zero();
   if ((free_floating() || attitude_controlled()) && table_->base_cm_from_system_cm)
-    table_->base_cm_from_system_cm(q.data(), r.data());
+    table_->base_cm_from_system_cm(q.data(), r.data(), parameter_data());
   return r;
 }
 
 Vector RobotModel::spring_force(const Vector& q) const {
   Vector f = Vector::Zero(dof());
-  if (flexible()) table_->spring_force(q.data(), f.data());
+  if (flexible()) table_->spring_force(q.data(), f.data(), parameter_data());
   return f;
 }
 
 Vector RobotModel::damping_force(const Vector& qd) const {
   Vector f = Vector::Zero(dof());
-  if (flexible()) table_->damping_force(qd.data(), f.data());
+  if (flexible()) table_->damping_force(qd.data(), f.data(), parameter_data());
   return f;
 }
 
 Matrix RobotModel::motor_input() const {
   Matrix N = Matrix::Zero(dof(), motor_count());
-  if (flexible()) table_->motor_input(N.data());
+  if (flexible()) table_->motor_input(N.data(), parameter_data());
   return N;
 }
 
@@ -136,7 +171,7 @@ Matrix RobotModel::generalized_jacobian(const Vector& q) const {
   Matrix J = Matrix::Zero(3, dof());
   if (!free_floating()) return J;
   if (table_->generalized_jacobian) {
-    table_->generalized_jacobian(q.data(), J.data());
+    table_->generalized_jacobian(q.data(), J.data(), parameter_data());
     return J;
   }
   // Base-frame components of d/dt [R0 (p + r)] = w0 x (p + r) + d(p + r)/dq qd, column by column
@@ -161,7 +196,7 @@ RobotModel::Momentum RobotModel::momentum(const Vector& q, const Vector& qd) con
   if (!has_momentum()) return m;
   const int nb = table_->base_twist_dim, n = dof() + nb;
   Matrix H(n, n);
-  table_->full_mass_matrix(q.data(), H.data());
+  table_->full_mass_matrix(q.data(), H.data(), parameter_data());
   BaseVelocity v = base_velocity(q, qd);
   Vector x(n);
   if (planar()) {

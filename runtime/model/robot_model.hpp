@@ -1,7 +1,9 @@
 // Eigen view of one generated robot (a KernelTable): the quantities the simulator and the
 // controllers need, with the table's optional kernels filled in from the mandatory ones
 // (forward dynamics from H and b, kinetic energy from H) so hand-written and generated tables
-// behave the same.
+// behave the same. The model holds the current values of the robot's design parameters
+// (the description's defaults until set) and passes them to every kernel, so a run can change
+// a link length or a mass without regenerating the kernels.
 #pragma once
 
 #include "runtime/model/kernel_table.hpp"
@@ -39,6 +41,22 @@ class RobotModel {
   int index_of(const std::string& coordinate) const;
   // Spatial dimension of positions: 2 planar, 3 spatial.
   int position_dim() const { return planar() ? 2 : 3; }
+
+  // Design parameters (the description's symbols) in the kernels' order, and their current values.
+  const std::vector<std::string>& parameter_names() const { return parameter_names_; }
+  const std::vector<double>& parameter_values() const { return parameter_values_; }
+  // Throws std::invalid_argument for a name that is not a parameter of this robot.
+  void set_parameter(const std::string& name, double value);
+
+  // Paper 1 failure recovery: the generated kernels of the pair (failed, sacrificed), nullptr
+  // when the table has none for it (not coupled, or not generated).
+  const RecoveryKernels* recovery_kernel(int failed, int sacrificed) const;
+  // The generated eq. (12) law of `kernels`: tau~ = C~ + H~ (Kp (z_des - z) - Kd zdot) in the
+  // working rows, 0 at the failed joint; z_des, kp, kd have dof - 1 entries (z = q without the
+  // sacrificed joint). Singular (tau = 0) when |h_ij| < singular_threshold sqrt(|h_ii h_jj|).
+  KernelStatus failure_recovery_torque(const RecoveryKernels& kernels, const Vector& q, const Vector& qd,
+                                       const Vector& z_des, const Vector& kp, const Vector& kd,
+                                       double singular_threshold, Vector& tau) const;
 
   Matrix mass_matrix(const Vector& q) const;
   Vector bias(const Vector& q, const Vector& qd) const;           // C(q, qd) qd
@@ -87,9 +105,14 @@ class RobotModel {
   Matrix generalized_jacobian(const Vector& q) const;
 
  private:
+  // The parameter values as the kernels read them.
+  const double* parameter_data() const { return parameter_values_.empty() ? nullptr : parameter_values_.data(); }
+
   const KernelTable* table_;
   std::string name_;
   std::vector<std::string> names_;
+  std::vector<std::string> parameter_names_;
+  std::vector<double> parameter_values_;
 };
 
 }  // namespace recoverdyn::runtime

@@ -143,7 +143,7 @@ void Reader::read_robot(const YAML::Node& root) {
   if (!robot.IsMap() || !robot["robot"].IsDefined() || !robot["robot"].IsScalar())
     fail(node, "robot", "'" + s_.robot_file + "' has no `robot:` name");
   s_.robot_name = robot["robot"].Scalar();
-  s_.kernels = lookup_ ? lookup_(s_.robot_name) : find_kernels(s_.robot_name);
+  s_.kernels = lookup_ ? lookup_(s_.robot_name) : nullptr;
   if (!s_.kernels)
     fail(node, "robot", "robot '" + s_.robot_name + "' has no generated kernels in this build (generated/" +
                             s_.robot_name + "/); run `recoverdyn generate` for it and rebuild");

@@ -58,10 +58,10 @@ struct Scenario {
 
 using KernelLookup = std::function<const KernelTable*(const std::string& robot_name)>;
 
-// Reads and validates a scenario; robot kernels are looked up by name (default: the generated
-// robots linked into this binary). Throws ScenarioError.
-Scenario load_scenario(const std::string& path, const KernelLookup& lookup = {});
-Scenario parse_scenario(const std::string& text, const std::string& file, const KernelLookup& lookup = {});
+// Reads and validates a scenario; robot kernels are looked up by name through `lookup` (the
+// caller's robots, e.g. a KernelRegistry; the runtime has no list of its own). Throws ScenarioError.
+Scenario load_scenario(const std::string& path, const KernelLookup& lookup);
+Scenario parse_scenario(const std::string& text, const std::string& file, const KernelLookup& lookup);
 
 // The controller the scenario describes, over `model` (which must outlive it).
 std::unique_ptr<Controller> make_controller(const Scenario& scenario, const RobotModel& model);

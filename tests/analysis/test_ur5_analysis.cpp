@@ -6,6 +6,7 @@
 // says, and against the generated kernels (a separate derivation path: closed-form base
 // elimination, CSE'd C++), evaluated in floating point only as a cross-check.
 #include "generator/analysis/failure_analysis.hpp"
+#include "generated/registry.hpp"
 #include "generator/analysis/modular_torus.hpp"
 #include "generator/description/description_reader.hpp"
 #include "generator/symbolic/coordinates.hpp"
@@ -37,7 +38,7 @@ std::vector<std::vector<double>> random_configurations(int count, int dof, unsig
 
 Eigen::MatrixXd kernel_mass_matrix(const runtime::KernelTable& k, const std::vector<double>& q) {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H(k.dof, k.dof);
-  k.mass_matrix(q.data(), H.data());
+  k.mass_matrix(q.data(), H.data(), nullptr);
   return H;
 }
 
@@ -80,7 +81,7 @@ TEST_CASE("UR5 on a free-floating spacecraft: ignorable joints are those of the 
   REQUIRE(report.failures.size() == 6);
   CHECK(report.base_mode == "free-floating");
   CHECK(!report.actuated[2]);  // the overlay fails the elbow: it is passive in every analysis
-  const runtime::KernelTable* kernels = runtime::find_kernels("ur5_free_floating");
+  const runtime::KernelTable* kernels = generated::builtin_registry().find("ur5_free_floating");
   REQUIRE(kernels != nullptr);
   REQUIRE(kernels->dof == 6);
   const auto samples = random_configurations(12, 6, 5);
@@ -183,7 +184,7 @@ TEST_CASE("UR5 read from the URDF on a fixed base: wrist 2 and wrist 3 are decou
   const FailureAnalysis& pan = report.failures[1];
   CHECK(pan.ignorable);
   CHECK(pan.verdict == Verdict::recoverable_stable);
-  const runtime::KernelTable* kernels = runtime::find_kernels("ur5");  // robots/ur5.yaml, the same arm
+  const runtime::KernelTable* kernels = generated::builtin_registry().find("ur5");  // robots/ur5.yaml, the same arm
   REQUIRE(kernels != nullptr);
   const auto samples = random_configurations(12, 6, 7);
   CHECK(relative_change_along(*kernels, 0, samples) < 1e-12);

@@ -3,6 +3,7 @@
 // DynamicsEvaluator (straight from the symbolic expressions) at random states, to ~1e-12
 // relative, plus structural facts (C qd = b, forward(inverse(qdd)) = qdd).
 #include "generator/description/description_reader.hpp"
+#include "generated/registry.hpp"
 #include "generator/dynamics/numeric_evaluation.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 #include "runtime/model/kernel_table.hpp"
@@ -61,7 +62,7 @@ std::vector<double> flatten(const std::vector<std::vector<double>>& m) {
 TEST_CASE("every robot in robots/ has generated kernels registered with the runtime", "[codegen]") {
   for (const auto& rc : all_robots()) {
     INFO(rc.file);
-    CHECK(runtime::find_kernels(rc.robot.name) != nullptr);
+    CHECK(generated::builtin_registry().find(rc.robot.name) != nullptr);
   }
 }
 
@@ -70,7 +71,7 @@ TEST_CASE("generated kernels agree with the symbolic model at random states", "[
   std::mt19937_64 rng(20260101);
   std::uniform_real_distribution<double> angle(-3.1, 3.1), rate(-1.5, 1.5);
   for (const auto& rc : all_robots()) {
-    const runtime::KernelTable* k = runtime::find_kernels(rc.robot.name);
+    const runtime::KernelTable* k = generated::builtin_registry().find(rc.robot.name);
     REQUIRE(k != nullptr);
     SymbolicDynamics d = derive_dynamics(rc.robot);
     DynamicsEvaluator evaluator(d);
@@ -105,17 +106,17 @@ TEST_CASE("generated kernels agree with the symbolic model at random states", "[
       }
       NumericDynamics ref = evaluator.evaluate(q, qd);
       std::vector<double> H(n * n), b(n), C(n * n), x(3), J(3 * n);
-      k->mass_matrix(q.data(), H.data());
+      k->mass_matrix(q.data(), H.data(), nullptr);
       check_close(H, flatten(ref.H), tol, "H");
-      k->bias(q.data(), qd.data(), b.data());
+      k->bias(q.data(), qd.data(), b.data(), nullptr);
       check_close(b, ref.bias, tol, "bias");
-      CHECK(std::fabs(k->kinetic_energy(q.data(), qd.data()) - ref.kinetic_energy) <=
+      CHECK(std::fabs(k->kinetic_energy(q.data(), qd.data(), nullptr) - ref.kinetic_energy) <=
             tol * std::max(1.0, std::fabs(ref.kinetic_energy)));
-      k->end_effector(q.data(), x.data());
+      k->end_effector(q.data(), x.data(), nullptr);
       check_close(x, ref.end_effector, tol, "end effector");
 
       // C qd = b (the Coriolis matrix is the Christoffel one, so it reproduces the bias).
-      k->coriolis_matrix(q.data(), qd.data(), C.data());
+      k->coriolis_matrix(q.data(), qd.data(), C.data(), nullptr);
       std::vector<double> Cqd(n, 0.0);
       for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) Cqd[i] += C[i * n + j] * qd[j];
@@ -137,21 +138,21 @@ TEST_CASE("generated kernels agree with the symbolic model at random states", "[
 
       std::vector<double> g(n, 0.0);
       if (ref.gravity && k->gravity) {
-        k->gravity(q.data(), g.data());
+        k->gravity(q.data(), g.data(), nullptr);
         check_close(g, *ref.gravity, tol, "gravity");
       }
       if (ref.base_angular_velocity) {
         REQUIRE(k->base_velocity != nullptr);
         std::vector<double> w(ref.base_angular_velocity->size()), v(ref.base_linear_velocity->size());
-        k->base_velocity(q.data(), qd.data(), w.data(), v.data());
+        k->base_velocity(q.data(), qd.data(), w.data(), v.data(), nullptr);
         check_close(w, *ref.base_angular_velocity, tol, "base angular velocity");
         check_close(v, *ref.base_linear_velocity, tol, "base linear velocity");
       }
 
       // forward(inverse(qdd)) = qdd
       std::vector<double> tau(n), back(n);
-      k->inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
-      REQUIRE(k->forward_dynamics(q.data(), qd.data(), tau.data(), back.data()) == runtime::KernelStatus::ok);
+      k->inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), nullptr);
+      REQUIRE(k->forward_dynamics(q.data(), qd.data(), tau.data(), back.data(), nullptr) == runtime::KernelStatus::ok);
       check_close(back, qdd, 1e-9, "forward(inverse(qdd))");
       // inverse dynamics = H qdd + b + forces
       std::vector<double> expected(n);
@@ -163,15 +164,15 @@ TEST_CASE("generated kernels agree with the symbolic model at random states", "[
       check_close(tau, expected, tol, "inverse dynamics");
 
       // End-effector Jacobian: central difference of the position along a random direction.
-      k->end_effector_jacobian(q.data(), J.data());
+      k->end_effector_jacobian(q.data(), J.data(), nullptr);
       std::vector<double> qp = q, qm = q, xp(3), xm(3), Jv(3, 0.0), fd(3);
       const double h = 1e-6;
       for (int i = 0; i < n; ++i) {
         qp[i] += h * qd[i];
         qm[i] -= h * qd[i];
       }
-      k->end_effector(qp.data(), xp.data());
-      k->end_effector(qm.data(), xm.data());
+      k->end_effector(qp.data(), xp.data(), nullptr);
+      k->end_effector(qm.data(), xm.data(), nullptr);
       for (int r = 0; r < 3; ++r) {
         fd[r] = (xp[r] - xm[r]) / (2 * h);
         for (int j = 0; j < n; ++j) Jv[r] += J[r * n + j] * qd[j];

@@ -2,6 +2,7 @@
 // linearization (45) and its singular set (47), and a closed-loop run of Example 2 (path
 // tracking, bounded internal dynamics, momentum conservation, smooth spacecraft attitude rate).
 #include "tests/flexible_runtime/support.hpp"
+#include "generated/registry.hpp"
 
 #include "generator/analysis/decoupling_matrix.hpp"
 #include "generator/description/description_reader.hpp"
@@ -39,7 +40,7 @@ Vector random_state(std::mt19937& rng, int n, double scale) {
 
 TEST_CASE("generated flexible-joint kernels agree with the symbolic evaluation", "[flexible][kernels]") {
   for (const std::string name : {"np2015_flexible_planar", "np2015_flexible_planar_rw"}) {
-    const KernelTable* generated = find_kernels(name);
+    const KernelTable* generated = recoverdyn::generated::builtin_registry().find(name);
     if (!generated) {
       WARN("no generated kernels for " << name << " in this build");
       continue;

@@ -2,6 +2,7 @@
 // (MEASURE_ONLY=scenario, MEASURE_T=seconds, MEASURE_METHOD=dopri5|rosenbrock4|cvode_bdf), and the
 // diagnosis of the slow rosenbrock4 runs ([.diagnose], [.diagnose_reference]).
 #include "tests/flexible_runtime/support.hpp"
+#include "generated/registry.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -39,7 +40,7 @@ TEST_CASE("measure: scenario runs", "[.measure]") {
     auto controller = make_controller(s, model);
     Simulator sim(model, *controller, s.setup);
     SimulationResult r = sim.run();
-    std::cout << name << " (" << s.kernels->name << (s.kernels == find_kernels(s.robot_name) ? ", generated" : ", symbolic")
+    std::cout << name << " (" << s.kernels->name << (s.kernels == generated::builtin_registry().find(s.robot_name) ? ", generated" : ", symbolic")
               << "): completed " << r.completed << " " << r.stop_reason << " rows " << r.rows.size() << " rhs "
               << r.rhs_evaluations << " jac " << r.jacobian_evaluations << " steps " << r.steps << " rejected "
               << r.rejected_steps << " wall " << r.wall_seconds << " s ("

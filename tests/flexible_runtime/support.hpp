@@ -3,6 +3,7 @@
 #pragma once
 
 #include "runtime/scenario/scenario.hpp"
+#include "generated/registry.hpp"
 #include "tests/flexible_runtime/symbolic_kernels.hpp"
 
 #include <string>
@@ -13,7 +14,7 @@ inline std::string source_path(const std::string& relative) { return std::string
 
 // The generated table when it is linked and has the motor kernels; the symbolic one otherwise.
 inline const runtime::KernelTable& flexible_plant(const std::string& robot_name, int slot = 0) {
-  const runtime::KernelTable* generated = runtime::find_kernels(robot_name);
+  const runtime::KernelTable* generated = recoverdyn::generated::builtin_registry().find(robot_name);
   if (generated && generated->motor_count > 0 && generated->spring_force &&
       (generated->base != runtime::BaseKind::free_floating || generated->base_velocity))
     return *generated;

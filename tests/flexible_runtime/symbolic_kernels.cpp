@@ -49,47 +49,47 @@ Slot slots[2];
 template <int S>
 struct Kernels {
   static Slot& s() { return slots[S]; }
-  static void mass_matrix(const double* q, double* H) {
+  static void mass_matrix(const double* q, double* H, const double* /*p*/) {
     NumericDynamics d = s().at(q, nullptr);
     for (int i = 0; i < s().n; ++i)
       for (int j = 0; j < s().n; ++j) H[i * s().n + j] = d.H[i][j];
   }
-  static void bias(const double* q, const double* qd, double* b) {
+  static void bias(const double* q, const double* qd, double* b, const double* /*p*/) {
     NumericDynamics d = s().at(q, qd);
     for (int i = 0; i < s().n; ++i) b[i] = d.bias[i];
   }
-  static double potential(const double* q) { return s().extra(q)[0]; }
-  static void base_cm(const double* q, double* r) {
+  static double potential(const double* q, const double* /*p*/) { return s().extra(q)[0]; }
+  static void base_cm(const double* q, double* r, const double* /*p*/) {
     std::vector<double> e = s().extra(q);
     for (int i = 0; i < 3; ++i) r[i] = e[1 + i];
   }
-  static void full_mass(const double* q, double* H) {
+  static void full_mass(const double* q, double* H, const double* /*p*/) {
     std::vector<double> e = s().extra(q);
     for (int i = 0; i < s().full_dim * s().full_dim; ++i) H[i] = e[4 + i];
   }
-  static void link_origins(const double* q, double* p) {
+  static void link_origins(const double* q, double* p, const double* /*p*/) {
     std::vector<double> e = s().extra(q);
     for (int i = 0; i < 3 * s().links; ++i) p[i] = e[4 + s().full_dim * s().full_dim + i];
   }
-  static void end_effector(const double* q, double* x) {
+  static void end_effector(const double* q, double* x, const double* /*p*/) {
     NumericDynamics d = s().at(q, nullptr);
     for (int i = 0; i < 3; ++i) x[i] = d.end_effector[i];
   }
-  static void base_velocity(const double* q, const double* qd, double* w, double* v) {
+  static void base_velocity(const double* q, const double* qd, double* w, double* v, const double* /*p*/) {
     NumericDynamics d = s().at(q, qd);
     for (std::size_t i = 0; i < d.base_angular_velocity->size(); ++i) w[i] = (*d.base_angular_velocity)[i];
     for (std::size_t i = 0; i < d.base_linear_velocity->size(); ++i) v[i] = (*d.base_linear_velocity)[i];
   }
-  static void spring(const double* q, double* f) {
+  static void spring(const double* q, double* f, const double* /*p*/) {
     NumericDynamics d = s().at(q, nullptr);
     for (int i = 0; i < s().n; ++i) f[i] = (*d.spring_force)[i];
   }
-  static void damping(const double* qd, double* f) {
+  static void damping(const double* qd, double* f, const double* /*p*/) {
     std::vector<double> zero(s().n, 0.0);
     NumericDynamics d = s().at(zero.data(), qd);
     for (int i = 0; i < s().n; ++i) f[i] = (*d.damping_force)[i];
   }
-  static void motor_input(double* N) {
+  static void motor_input(double* N, const double* /*p*/) {
     const matrix& input = *s().dynamics->motor_input;
     for (unsigned i = 0; i < input.rows(); ++i)
       for (unsigned j = 0; j < input.cols(); ++j) {

@@ -3,6 +3,7 @@
 // frame exactly where recoverdyn's symbolic kinematics does, so a later disagreement with an
 // engine is about dynamics, not about how the model was transcribed.
 #include "tests/peers/support/reference_robot.hpp"
+#include "generated/registry.hpp"
 
 #include <catch2/catch.hpp>
 #include <yaml-cpp/yaml.h>
@@ -79,7 +80,7 @@ TEST_CASE("planar peer models use the peer_models.yaml R1 inertia convention", "
 
 TEST_CASE("generated kernels are cross-validated when present", "[peers][harness]") {
   for (const char* name : {"iiwa7_fixed", "iiwa7_free_floating", "iiwa7_floating", "pd1991_fixed_2link", "pd1991_free_floating"}) {
-    if (!runtime::find_kernels(name))
+    if (!generated::builtin_registry().find(name))
       WARN("generated kernels for " << name << " are not linked (generated/ has none): peers were compared with "
                                        "the DynamicsEvaluator only");
   }

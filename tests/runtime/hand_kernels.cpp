@@ -27,7 +27,7 @@ A1 a1(double q2) {
   return e;
 }
 
-void fixed_mass_matrix(const double* q, double* H) {
+void fixed_mass_matrix(const double* q, double* H, const double* /*p*/) {
   A1 e = a1(q[1]);
   H[0] = e.h11;
   H[1] = H[2] = e.h12;
@@ -35,23 +35,23 @@ void fixed_mass_matrix(const double* q, double* H) {
 }
 // From T = 1/2 qd^T H(q2) qd with dh11/dq2 = -2h, dh12/dq2 = -h (eq. 17 written correctly:
 // h11 q1dd + h12 q2dd - h q2d^2 - 2 h q1d q2d = tau1, h21 q1dd + h22 q2dd + h q1d^2 = tau2).
-void fixed_bias(const double* q, const double* qd, double* b) {
+void fixed_bias(const double* q, const double* qd, double* b, const double* /*p*/) {
   A1 e = a1(q[1]);
   b[0] = -e.h * qd[1] * qd[1] - 2 * e.h * qd[0] * qd[1];
   b[1] = e.h * qd[0] * qd[0];
 }
-double fixed_kinetic_energy(const double* q, const double* qd) {
+double fixed_kinetic_energy(const double* q, const double* qd, const double* /*p*/) {
   A1 e = a1(q[1]);
   return 0.5 * (e.h11 * qd[0] * qd[0] + 2 * e.h12 * qd[0] * qd[1] + e.h22 * qd[1] * qd[1]);
 }
-void fixed_link_origins(const double* q, double* o) {
+void fixed_link_origins(const double* q, double* o, const double* /*p*/) {
   const PlanarParameters& p = kTable1;
   o[0] = o[1] = o[2] = 0;
   o[3] = (p.l1 + p.r1) * std::cos(q[0]);
   o[4] = (p.l1 + p.r1) * std::sin(q[0]);
   o[5] = 0;
 }
-void fixed_end_effector(const double* q, double* x) {
+void fixed_end_effector(const double* q, double* x, const double* /*p*/) {
   const PlanarParameters& p = kTable1;
   x[0] = (p.l1 + p.r1) * std::cos(q[0]) + (p.l2 + p.r2) * std::cos(q[0] + q[1]);
   x[1] = (p.l1 + p.r1) * std::sin(q[0]) + (p.l2 + p.r2) * std::sin(q[0] + q[1]);
@@ -110,13 +110,13 @@ double base_rate(const PlanarParameters& p, const double* q, const double* qd) {
 template <bool L2Zero>
 struct FreeFloating {
   static PlanarParameters params() { return free_floating_parameters(L2Zero); }
-  static void mass_matrix(const double* q, double* H) {
+  static void mass_matrix(const double* q, double* H, const double* /*p*/) {
     Dual h[4];
     reduced_inertia(params(), Dual{q[0], 0}, Dual{q[1], 0}, h);
     for (int k = 0; k < 4; ++k) H[k] = h[k].v;
   }
   // b_k = sum_{l,m} dH_km/dq_l qd_l qd_m - 1/2 sum_{l,m} dH_lm/dq_k qd_l qd_m.
-  static void bias(const double* q, const double* qd, double* b) {
+  static void bias(const double* q, const double* qd, double* b, const double* /*p*/) {
     double dH[2][4];
     for (int l = 0; l < 2; ++l) {
       Dual h[4];
@@ -130,9 +130,9 @@ struct FreeFloating {
       b[k] = v;
     }
   }
-  static double kinetic_energy(const double* q, const double* qd) {
+  static double kinetic_energy(const double* q, const double* qd, const double* /*p*/) {
     double H[4];
-    mass_matrix(q, H);
+    mass_matrix(q, H, nullptr);
     return 0.5 * (H[0] * qd[0] * qd[0] + 2 * H[1] * qd[0] * qd[1] + H[3] * qd[1] * qd[1]);
   }
   // Base CM relative to the system CM, base frame: -(m1 p1 + m2 p2) / M.
@@ -141,7 +141,7 @@ struct FreeFloating {
     const double M = p.m0 + p.m1 + p.m2;
     return -(p.m1 * planar_body(p, 1, q1, q2).com + p.m2 * planar_body(p, 2, q1, q2).com) / M;
   }
-  static void base_velocity(const double* q, const double* qd, double* w0, double* v0) {
+  static void base_velocity(const double* q, const double* qd, double* w0, double* v0, const double* /*p*/) {
     const PlanarParameters p = params();
     const double M = p.m0 + p.m1 + p.m2;
     const double w = base_rate(p, q, qd);
@@ -153,13 +153,13 @@ struct FreeFloating {
     v0[0] = -w * r.y() + rdot.x();  // v0 = w x r + r_dot (base axes)
     v0[1] = w * r.x() + rdot.y();
   }
-  static void base_cm_from_system_cm(const double* q, double* r) {
+  static void base_cm_from_system_cm(const double* q, double* r, const double* /*p*/) {
     const Eigen::Vector2d o = base_offset(q[0], q[1]);
     r[0] = o.x();
     r[1] = o.y();
     r[2] = 0;
   }
-  static void link_origins(const double* q, double* o) {
+  static void link_origins(const double* q, double* o, const double* /*p*/) {
     const PlanarParameters p = params();
     o[0] = p.r0;
     o[1] = 0;
@@ -168,7 +168,7 @@ struct FreeFloating {
     o[4] = (p.l1 + p.r1) * std::sin(q[0]);
     o[5] = 0;
   }
-  static void end_effector(const double* q, double* x) {
+  static void end_effector(const double* q, double* x, const double* /*p*/) {
     const PlanarParameters p = params();
     x[0] = p.r0 + (p.l1 + p.r1) * std::cos(q[0]) + (p.l2 + p.r2) * std::cos(q[0] + q[1]);
     x[1] = (p.l1 + p.r1) * std::sin(q[0]) + (p.l2 + p.r2) * std::sin(q[0] + q[1]);
@@ -176,7 +176,7 @@ struct FreeFloating {
   }
   // Full model over (vx, vy, w, q1d, q2d), body by body: body k moves with
   // v + w z x p_k + J_k qd and turns at w + (joint rates up to k).
-  static void full_mass_matrix(const double* q, double* H) {
+  static void full_mass_matrix(const double* q, double* H, const double* /*p*/) {
     const PlanarParameters p = params();
     Eigen::Matrix<double, 5, 5, Eigen::RowMajor> F = Eigen::Matrix<double, 5, 5, Eigen::RowMajor>::Zero();
     for (int k = 0; k <= 2; ++k) {
@@ -227,18 +227,18 @@ Eigen::Matrix3d rotor_inertia() {
   return kRotor.transverse * Eigen::Matrix3d::Identity() + (kRotor.axial - kRotor.transverse) * a * a.transpose();
 }
 // Reduced inertia: T = 1/2 qd^2 Ia I0 / (I0 + Ia) at zero angular momentum.
-void rotor_mass_matrix(const double*, double* H) {
+void rotor_mass_matrix(const double*, double* H, const double* /*p*/) {
   H[0] = kRotor.axial * kRotor.base_inertia / (kRotor.base_inertia + kRotor.axial);
 }
-void rotor_bias(const double*, const double*, double* b) { b[0] = 0; }
-void rotor_base_velocity(const double*, const double* qd, double* w0, double* v0) {
+void rotor_bias(const double*, const double*, double* b, const double* /*p*/) { b[0] = 0; }
+void rotor_base_velocity(const double*, const double* qd, double* w0, double* v0, const double* /*p*/) {
   for (int k = 0; k < 3; ++k) {
     w0[k] = -kRotor.ratio() * qd[0] * kRotor.axis[k];
     v0[k] = 0;
   }
 }
-void rotor_zero(const double*, double* r) { r[0] = r[1] = r[2] = 0; }
-void rotor_end_effector(const double* q, double* x) {
+void rotor_zero(const double*, double* r, const double* /*p*/) { r[0] = r[1] = r[2] = 0; }
+void rotor_end_effector(const double* q, double* x, const double* /*p*/) {
   // A marker 0.3 m off the axis, turning with the rotor.
   const Eigen::Vector3d e = 0.3 * kRotor.axis.unitOrthogonal();
   const Eigen::Vector3d p = Eigen::AngleAxisd(q[0], kRotor.axis) * e;
@@ -246,7 +246,7 @@ void rotor_end_effector(const double* q, double* x) {
   x[1] = p.y();
   x[2] = p.z();
 }
-void rotor_full_mass_matrix(const double*, double* H) {
+void rotor_full_mass_matrix(const double*, double* H, const double* /*p*/) {
   Eigen::Matrix<double, 7, 7, Eigen::RowMajor> F = Eigen::Matrix<double, 7, 7, Eigen::RowMajor>::Zero();
   F.block<3, 3>(0, 0) = (kRotor.base_mass + kRotor.mass) * Eigen::Matrix3d::Identity();
   F.block<3, 3>(3, 3) = kRotor.base_inertia * Eigen::Matrix3d::Identity() + rotor_inertia();

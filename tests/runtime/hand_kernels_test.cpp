@@ -34,7 +34,7 @@ TEST_CASE("free-floating (A2)-(A4) equals the Schur complement of the body-by-bo
     for (int trial = 0; trial < 20; ++trial) {
       Vector q = random_vector(rng, 2, 3.0), qd = random_vector(rng, 2, 2.0);
       Matrix F(5, 5);
-      table->full_mass_matrix(q.data(), F.data());
+      table->full_mass_matrix(q.data(), F.data(), nullptr);
       Matrix Hbb = F.topLeftCorner(3, 3), Hbq = F.topRightCorner(3, 2), Hqq = F.bottomRightCorner(2, 2);
       Matrix schur = Hqq - Hbq.transpose() * Hbb.ldlt().solve(Hbq);
       CHECK((schur - model.mass_matrix(q)).norm() <= 1e-12 * schur.norm());

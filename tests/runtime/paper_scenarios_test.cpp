@@ -2,6 +2,7 @@
 // Each check runs on the hand-written closed-form models, and again on the generated kernels
 // once those are linked into the binary.
 #include "tests/runtime/runtime_test_support.hpp"
+#include "generated/registry.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -16,7 +17,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 std::vector<std::pair<std::string, runtime::KernelLookup>> kernel_sources(const std::string& robot) {
   std::vector<std::pair<std::string, runtime::KernelLookup>> out{{"hand-written", test::hand_lookup()}};
-  if (runtime::find_kernels(robot)) out.emplace_back("generated", test::generated_lookup());
+  if (generated::builtin_registry().find(robot)) out.emplace_back("generated", test::generated_lookup());
   return out;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "runtime/scenario/scenario.hpp"
+#include "generated/registry.hpp"
 #include "tests/runtime/hand_kernels.hpp"
 
 #include <string>
@@ -17,7 +18,7 @@ inline runtime::KernelLookup hand_lookup() {
   return [](const std::string& name) { return hand_kernels(name); };
 }
 inline runtime::KernelLookup generated_lookup() {
-  return [](const std::string& name) { return runtime::find_kernels(name); };
+  return [](const std::string& name) { return generated::builtin_registry().find(name); };
 }
 
 struct ScenarioRun {

@@ -4,6 +4,7 @@
 // values: the exact closed loop on z, the conserved momentum of the ignorable q1 (eqs. 14-15),
 // and the sacrificed joint coming to rest (eq. 16: recoverable_stable).
 #include "tests/runtime/runtime_test_support.hpp"
+#include "generated/registry.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -17,7 +18,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 }
 
 TEST_CASE("UR5 shoulder pan failure: the recovery law (12) drives q1 to its set point through the elbow") {
-  REQUIRE(runtime::find_kernels("ur5") != nullptr);
+  REQUIRE(generated::builtin_registry().find("ur5") != nullptr);
   test::ScenarioRun run = test::run_scenario("ur5_failure", test::generated_lookup());
   const auto& r = run.result;
   REQUIRE(r.completed);

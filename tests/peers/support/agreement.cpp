@@ -66,9 +66,9 @@ KernelValues evaluate_kernels(const runtime::KernelTable& k, const VectorXd& q, 
   const int n = k.dof;
   if (q.size() != n) throw std::invalid_argument(fmt::format("kernel dof {} != {}", n, q.size()));
   std::vector<double> h(n * n), b(n), g(n, 0.0);
-  k.mass_matrix(q.data(), h.data());
-  k.bias(q.data(), qd.data(), b.data());
-  if (k.gravity) k.gravity(q.data(), g.data());
+  k.mass_matrix(q.data(), h.data(), nullptr);
+  k.bias(q.data(), qd.data(), b.data(), nullptr);
+  if (k.gravity) k.gravity(q.data(), g.data(), nullptr);
   KernelValues out;
   out.H = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(h.data(), n, n);
   out.bias = to_vector(b) + to_vector(g);

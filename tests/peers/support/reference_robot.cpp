@@ -1,4 +1,5 @@
 #include "tests/peers/support/reference_robot.hpp"
+#include "generated/registry.hpp"
 
 #include "generator/description/description_reader.hpp"
 
@@ -13,7 +14,7 @@ ReferenceRobot::ReferenceRobot(const std::string& yaml_path)
       dynamics_(std::make_unique<SymbolicDynamics>(derive_dynamics(*description_))),
       evaluator_(std::make_unique<DynamicsEvaluator>(*dynamics_)),
       peer_model_(peer_robot_from_description(*description_)),
-      kernels_(runtime::find_kernels(description_->name)) {}
+      kernels_(generated::builtin_registry().find(description_->name)) {}
 
 const ReferenceRobot& reference_robot(const std::string& name) {
   static std::mutex mutex;
