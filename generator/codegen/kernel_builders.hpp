@@ -1,4 +1,6 @@
-// The kernels of one robot, built from its symbolic dynamics:
+// The kernels of one robot, built from its symbolic dynamics by family (kernels/*.cpp), through
+// one formulation chosen per robot (kernels/formulation.hpp: Lagrangian or spatial recursions);
+// every public kernel's signature comes from the catalogue (runtime/model/kernel_catalogue.def):
 //   every robot    mass_matrix, bias (= C qd), coriolis_matrix, inverse_dynamics,
 //                  forward_dynamics (emitted L D L^T), kinetic_energy, momentum (= H qd),
 //                  end_effector, end_effector_jacobian, link_origins; gravity and

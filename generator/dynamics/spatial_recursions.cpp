@@ -1,4 +1,4 @@
-#include "generator/codegen/spatial_recursions.hpp"
+#include "generator/dynamics/spatial_recursions.hpp"
 
 #include "generator/symbolic/dag_derivative.hpp"
 
@@ -8,7 +8,7 @@
 #include <set>
 #include <tuple>
 
-namespace recoverdyn::codegen {
+namespace recoverdyn {
 
 using namespace GiNaC;
 
@@ -588,9 +588,9 @@ SpatialRecursions::ReducedDynamics SpatialRecursions::reduced_dynamics(bool with
   return result;
 }
 
-}  // namespace recoverdyn::codegen
+}  // namespace recoverdyn
 
-namespace recoverdyn::codegen {
+namespace recoverdyn {
 
 namespace {
 // Binding symbols that occur in e (e is small: bindings keep expressions shallow).
@@ -636,4 +636,4 @@ DifferentiatedBindings differentiate_bindings(const Bindings& bindings, const st
   return out;
 }
 
-}  // namespace recoverdyn::codegen
+}  // namespace recoverdyn

@@ -29,7 +29,7 @@
 #include <utility>
 #include <vector>
 
-namespace recoverdyn::codegen {
+namespace recoverdyn {
 
 using Bindings = std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>;
 
@@ -130,9 +130,9 @@ class SpatialRecursions {
                                                 const std::vector<std::vector<GiNaC::ex>>& external_wrenches);
 };
 
-}  // namespace recoverdyn::codegen
+}  // namespace recoverdyn
 
-namespace recoverdyn::codegen {
+namespace recoverdyn {
 
 // Forward-mode differentiation along one coordinate through a binding sequence: every binding
 // b_i = e_i gets a derivative binding db_i = de_i/dq|explicit + sum_j (de_i/db_j) db_j (zero
@@ -144,4 +144,4 @@ struct DifferentiatedBindings {
 DifferentiatedBindings differentiate_bindings(const Bindings& bindings, const std::vector<GiNaC::ex>& outputs,
                                               const Coordinate& coordinate, const std::string& stem);
 
-}  // namespace recoverdyn::codegen
+}  // namespace recoverdyn
