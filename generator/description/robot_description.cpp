@@ -1,5 +1,7 @@
 #include "generator/description/robot_description.hpp"
 
+#include "generator/symbolic/rotation.hpp"
+
 namespace recoverdyn {
 
 const char* to_string(BaseMode mode) {
@@ -14,6 +16,11 @@ const char* to_string(BaseMode mode) {
 
 const char* to_string(JointType type) {
   return type == JointType::revolute ? "revolute" : "prismatic";
+}
+
+GiNaC::matrix placement_rotation(const JointPlacement& placement) {
+  if (placement.rotation) return *placement.rotation;
+  return rpy_rotation(placement.rpy[0].expr, placement.rpy[1].expr, placement.rpy[2].expr);
 }
 
 GiNaC::exmap RobotDescription::default_substitution(

@@ -48,7 +48,14 @@ struct JointPlacement {
   Vector3P xyz;
   Vector3P rpy;
   std::array<GiNaC::ex, 3> axis;  // exact unit vector in the joint frame
+  // The exact rotation when it is not Rz(yaw) Ry(pitch) Rx(roll) of three angles: a URDF joint
+  // origin composed through fixed joints, or a DH row's Rx(alpha) Rz(theta). `rpy` then holds its
+  // angles rounded to doubles' decimals (for printing and export only).
+  std::optional<GiNaC::matrix> rotation;
 };
+
+// The placement's exact rotation: `rotation` when set, else rpy_rotation of the angles.
+GiNaC::matrix placement_rotation(const JointPlacement& placement);
 
 // A joint driven through a harmonic drive (paper 2, Fig. 2): motor i is mounted on link i-1 on
 // the axis of joint i (assumption iii), its rotor CM on that axis (assumption ii); the gear

@@ -56,13 +56,13 @@ KinematicModel build_kinematics(const RobotDescription& robot) {
   m.total_mass = base.mass;
 
   // Parent frame of joint 1 = mount frame.
-  matrix parent_rotation = rpy_rotation(robot.mount.rpy[0].expr, robot.mount.rpy[1].expr, robot.mount.rpy[2].expr);
+  matrix parent_rotation = placement_rotation(robot.mount);
   matrix parent_origin = vec(robot.mount.xyz);
   for (std::size_t k = 0; k < n_joints; ++k) {
     const LinkDescription& link = robot.links[k];
     const Coordinate& q = m.joints[k];
     const JointPlacement& pl = link.placement;
-    matrix joint_rotation = parent_rotation.mul(rpy_rotation(pl.rpy[0].expr, pl.rpy[1].expr, pl.rpy[2].expr));
+    matrix joint_rotation = parent_rotation.mul(placement_rotation(pl));
     matrix joint_origin = parent_origin.add(parent_rotation.mul(vec(pl.xyz)));
     matrix local_axis = column(pl.axis[0], pl.axis[1], pl.axis[2]);
     matrix axis = joint_rotation.mul(local_axis);

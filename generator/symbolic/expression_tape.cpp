@@ -7,6 +7,18 @@ namespace recoverdyn {
 
 using namespace GiNaC;
 
+long double wide_value(const numeric& value) {
+  double d = value.to_double();
+  if (value.is_zero() || (std::isfinite(d) && std::abs(d) > 1e-300 && std::abs(d) < 1e300)) return d;
+  // Scale by a power of two into the double range and back in long double.
+  long bits = value.is_rational()
+                  ? static_cast<long>(value.numer().int_length()) - static_cast<long>(value.denom().int_length())
+                  : static_cast<long>(std::floor(GiNaC::log(GiNaC::abs(value)).to_double() / std::log(2.0)));
+  numeric scale = numeric(2).power(numeric(std::labs(bits)));
+  numeric scaled = bits >= 0 ? value / scale : value * scale;
+  return std::ldexp(static_cast<long double>(scaled.to_double()), static_cast<int>(bits));
+}
+
 ExpressionTape::ExpressionTape(const std::vector<symbol>& inputs, const std::vector<ex>& outputs)
     : inputs_(inputs) {
   for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -31,6 +43,8 @@ int ExpressionTape::compile(const ex& e) {
     c.args.clear();
     c.exact = e;
     c.value = ex_to<numeric>(value).to_double();
+    // From the exact number where there is one (evalf's float keeps only Digits digits).
+    c.wide = wide_value(is_a<numeric>(e) ? ex_to<numeric>(e) : ex_to<numeric>(value));
   };
   if (is_a<symbol>(e)) {
     throw std::logic_error("ExpressionTape: expression contains an unbound symbol " +
@@ -66,9 +80,9 @@ int ExpressionTape::compile(const ex& e) {
 }
 
 namespace {
-double integer_power(double x, long n) {
-  if (n < 0) return 1.0 / integer_power(x, -n);
-  double r = 1;
+long double integer_power(long double x, long n) {
+  if (n < 0) return 1.0L / integer_power(x, -n);
+  long double r = 1;
   while (n) {
     if (n & 1) r *= x;
     x *= x;
@@ -80,20 +94,20 @@ double integer_power(double x, long n) {
 
 std::vector<double> ExpressionTape::evaluate(const std::vector<double>& input_values) const {
   if (input_values.size() != inputs_.size()) throw std::invalid_argument("ExpressionTape: wrong input count");
-  std::vector<double> slot(ops_.size());
+  std::vector<long double> slot(ops_.size());
   for (std::size_t i = 0; i < ops_.size(); ++i) {
     const TapeOp& op = ops_[i];
     switch (op.kind) {
-      case TapeOp::Kind::constant: slot[i] = op.value; break;
+      case TapeOp::Kind::constant: slot[i] = op.wide; break;
       case TapeOp::Kind::input: slot[i] = input_values[op.input]; break;
       case TapeOp::Kind::add: {
-        double s = 0;
+        long double s = 0;
         for (int a : op.args) s += slot[a];
         slot[i] = s;
         break;
       }
       case TapeOp::Kind::mul: {
-        double p = 1;
+        long double p = 1;
         for (int a : op.args) p *= slot[a];
         slot[i] = p;
         break;
@@ -103,7 +117,7 @@ std::vector<double> ExpressionTape::evaluate(const std::vector<double>& input_va
   }
   std::vector<double> out;
   out.reserve(outputs_.size());
-  for (int s : outputs_) out.push_back(slot[s]);
+  for (int s : outputs_) out.push_back(static_cast<double>(slot[s]));
   return out;
 }
 

@@ -19,7 +19,16 @@ struct TapeOp {
   long exponent = 0;      // integer exponent (pow)
   GiNaC::ex exact;        // constant value (Kind::constant)
   double value = 0;       // constant as double
+  // The constant in long double. Exact sums of products of rational rotations carry their
+  // common denominators as factors (GiNaC keeps the integer content of a sum inside it and the
+  // reciprocal outside), so intermediate slots of a long chain at general angles exceed the
+  // double range (~1e308) while every output is modest; numeric evaluation runs in long double
+  // (range ~1e4932) for that reason.
+  long double wide = 0;
 };
+
+// A real GiNaC number in long double, also beyond the double range.
+long double wide_value(const GiNaC::numeric& value);
 
 class ExpressionTape {
  public:

@@ -1,5 +1,7 @@
 #include "generator/symbolic/rotation.hpp"
 
+#include "generator/symbolic/circle_point.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -11,28 +13,6 @@ using namespace GiNaC;
 namespace {
 
 matrix column(const ex& x, const ex& y, const ex& z) { return matrix{{x}, {y}, {z}}; }
-
-// Exact (cos, sin) of an exact angle.
-std::pair<ex, ex> exact_cos_sin(const ex& angle) {
-  // GiNaC evaluates cos/sin of rational multiples of pi exactly where a closed form exists
-  // (quarter turns, pi/3, pi/6, ...); keep those when they come out as algebraic numbers.
-  ex q = angle / Pi;
-  if (is_a<numeric>(q) && ex_to<numeric>(q).is_rational()) {
-    ex c = cos(angle), s = sin(angle);
-    if (!c.has(cos(wild())) && !s.has(sin(wild()))) return {c, s};
-  }
-  if (!is_a<numeric>(angle.evalf())) throw std::invalid_argument("rotation angles must be numbers");
-  // Rational point of the unit circle closest to the angle: t = tan(angle/2) as a rational.
-  long double a = ex_to<numeric>(angle.evalf()).to_double();
-  long double t = std::tan(a / 2);
-  const numeric scale("1000000000000000000");
-  numeric tq = numeric(static_cast<long>(std::llround(t * 1e9L))) / numeric(1000000000L);
-  // refine with a second 1e9 digit group for ~1e-18 precision
-  long double residual = (t - static_cast<long double>(std::llround(t * 1e9L)) / 1e9L) * 1e18L;
-  tq += numeric(static_cast<long>(std::llround(residual))) / scale;
-  numeric d = 1 + tq * tq;
-  return {(1 - tq * tq) / d, 2 * tq / d};
-}
 
 }  // namespace
 
@@ -67,9 +47,9 @@ matrix cross(const matrix& a, const matrix& b) {
 }
 
 matrix rpy_rotation(const ex& roll, const ex& pitch, const ex& yaw) {
-  auto [cr, sr] = exact_cos_sin(roll);
-  auto [cp, sp] = exact_cos_sin(pitch);
-  auto [cy, sy] = exact_cos_sin(yaw);
+  auto [cr, sr] = circle_point(roll);
+  auto [cp, sp] = circle_point(pitch);
+  auto [cy, sy] = circle_point(yaw);
   matrix rx = axis_rotation({1, 0, 0}, cr, sr);
   matrix ry = axis_rotation({0, 1, 0}, cp, sp);
   matrix rz = axis_rotation({0, 0, 1}, cy, sy);
