@@ -1,25 +1,12 @@
 #include "generator/analysis/coupling.hpp"
 
+#include "generator/symbolic/expression_printer.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
 
-#include <sstream>
 
 namespace recoverdyn::analysis {
 
 using namespace GiNaC;
-
-namespace {
-std::string text_of(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
-std::string latex_of(const ex& e) {
-  std::ostringstream s;
-  s << latex << e;
-  return s.str();
-}
-}  // namespace
 
 CouplingResult analyze_coupling(const AnalysisModel& model, const ExactZeroTester& tester, int failed, int working) {
   CouplingResult r;
@@ -35,8 +22,8 @@ CouplingResult analyze_coupling(const AnalysisModel& model, const ExactZeroTeste
   const bool symbolic_known = !model.symbolic_canonical.empty();
   if (d.canonical) {
     ex shown = canon.to_trig_functions(*d.canonical);
-    r.expression = text_of(shown);
-    r.expression_latex = latex_of(shown);
+    r.expression = to_text(shown);
+    r.expression_latex = to_latex(shown);
   }
   if (r.coupled) {
     if (d.numerator) {
@@ -70,9 +57,9 @@ CouplingResult analyze_coupling(const AnalysisModel& model, const ExactZeroTeste
     CouplingBreaker b;
     b.symbol = p.get_name();
     ex den = canon.reduce_polynomial(entry.denominator.subs(others));
-    ex shown = canon.to_trig_functions(factor((num / den).normal()));
-    b.expression = text_of(shown);
-    b.expression_latex = latex_of(shown);
+    ex shown = canon.to_trig_functions(factor_expanded((num / den).normal()));
+    b.expression = to_text(shown);
+    b.expression_latex = to_latex(shown);
     r.breakers.push_back(b);
   }
   if (model.parameters.size() > kMaxConditionSymbols) {

@@ -1,10 +1,10 @@
 #include "generator/analysis/decoupling_matrix.hpp"
 
+#include "generator/symbolic/expression_printer.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 #include "generator/symbolic/torus_identity.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
 
-#include <sstream>
 #include <stdexcept>
 
 namespace recoverdyn {
@@ -29,12 +29,6 @@ std::size_t dag_size(const SymbolicDynamics& d, const ex& e) {
   }
   for (const auto& s : d.parameter_symbols()) inputs.push_back(s);
   return ExpressionTape(inputs, {e}).size() - inputs.size();
-}
-
-std::string text(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
 }
 
 }  // namespace
@@ -96,7 +90,7 @@ DecouplingAnalysis analyze_decoupling(const SymbolicDynamics& d) {
     return a;
   }
   ex numerator = a.determinant.numer_denom().op(0);
-  ex factored = factor(numerator);
+  ex factored = factor_expanded(numerator);
   exvector factors;
   if (is_a<mul>(factored)) {
     for (std::size_t i = 0; i < factored.nops(); ++i) factors.push_back(factored.op(i));
@@ -108,13 +102,13 @@ DecouplingAnalysis analyze_decoupling(const SymbolicDynamics& d) {
       if (e.has(c.c) || e.has(c.s) || (c.kind == CoordinateKind::prismatic && e.has(c.q))) return true;
     return false;
   };
+  // factor() returns the factors in GiNaC's operand order and with arbitrary signs: list them in
+  // canonical order, leading term positive, so the report does not change from run to run.
+  for (const ex& f : factors)
+    if (depends_on_configuration(f)) a.singular_factors.push_back(sign_normalized(is_a<power>(f) ? f.op(0) : f));
+  sort_canonically(a.singular_factors);
   std::string set;
-  for (ex f : factors) {
-    if (is_a<power>(f)) f = f.op(0);
-    if (!depends_on_configuration(f)) continue;
-    a.singular_factors.push_back(f);
-    set += (set.empty() ? "" : " or ") + text(canon.to_trig_functions(f)) + " = 0";
-  }
+  for (const ex& f : a.singular_factors) set += (set.empty() ? "" : " or ") + to_text(canon.to_trig_functions(f)) + " = 0";
   a.singular_set = set.empty() ? "none (det A never vanishes)" : set;
 
   // Planar two-link free-floating: 0D2* is the angular-momentum coefficient of q2_dot about the

@@ -1,11 +1,12 @@
 #include "generator/analysis/failure_analysis.hpp"
 
+#include "generator/symbolic/expression_printer.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
-#include <sstream>
 
 namespace recoverdyn::analysis {
 
@@ -57,12 +58,6 @@ std::vector<int> resolve(const AnalysisModel& model, const std::vector<std::stri
     out.push_back(k);
   }
   return out;
-}
-
-std::string value_text(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
 }
 
 FailureAnalysis analyze_failure(const AnalysisModel& model, const ExactZeroTester& tester, const WorkspaceSampler& sampler,
@@ -177,7 +172,7 @@ AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector
     report.coordinates.push_back(c.name);
     report.actuated.push_back(c.actuated);
   }
-  for (const auto& name : robot.symbol_order) report.parameter_values.emplace_back(name, value_text(robot.symbol_defaults.at(name)));
+  for (const auto& name : robot.symbol_order) report.parameter_values.emplace_back(name, to_text(robot.symbol_defaults.at(name)));
   report.notes = model.notes;
   if (robot.flexible())
     report.notes.push_back("flexible joints (paper 2): the verdicts use the inertia matrix only (paper 1); the coupling "

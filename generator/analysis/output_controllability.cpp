@@ -1,11 +1,11 @@
 #include "generator/analysis/output_controllability.hpp"
 
+#include "generator/symbolic/expression_printer.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
 
 #include <functional>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 
 namespace recoverdyn::analysis {
@@ -13,17 +13,6 @@ namespace recoverdyn::analysis {
 using namespace GiNaC;
 
 namespace {
-
-std::string text_of(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
-std::string latex_of(const ex& e) {
-  std::ostringstream s;
-  s << latex << e;
-  return s.str();
-}
 
 // Exact rank of G at random rational torus points; each rank is a certified lower bound of the
 // generic rank, and the maximum over k points is the generic rank up to a Schwartz-Zippel bound.
@@ -171,10 +160,10 @@ OutputControllability analyze_output_controllability(const AnalysisModel& model,
     if (g.has(c.c) || g.has(c.s) || g.has(c.q)) constant = false;
   if (!constant) {
     oc.drops_somewhere = true;
-    ex shown = canon.to_trig_functions(factor(g));
+    ex shown = canon.to_trig_functions(sign_normalized(factor_expanded(g)));  // gcd()'s sign is GiNaC's choice
     oc.drops_where.push_back("every " + std::to_string(k) + "x" + std::to_string(k) + " minor of H_FW vanishes where " +
-                             text_of(shown) + " = 0");
-    oc.drops_where_latex.push_back(latex_of(shown) + " = 0");
+                             to_text(shown) + " = 0");
+    oc.drops_where_latex.push_back(to_latex(shown) + " = 0");
   } else if (minors.size() > 1) {
     oc.drops_where.push_back("only where all " + std::to_string(minors.size()) + " nonzero " + std::to_string(k) + "x" +
                              std::to_string(k) + " minors of H_FW vanish at once (no common factor)");

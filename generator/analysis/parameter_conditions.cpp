@@ -1,29 +1,18 @@
 #include "generator/analysis/parameter_conditions.hpp"
 
+#include "generator/symbolic/expression_printer.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
-#include <sstream>
 
 namespace recoverdyn::analysis {
 
 using namespace GiNaC;
 
 namespace {
-
-std::string text_of(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
-std::string latex_of(const ex& e) {
-  std::ostringstream s;
-  s << latex << e;
-  return s.str();
-}
 
 bool is_coordinate_variable(const ex& e, const std::vector<Coordinate>& coordinates) {
   for (const auto& c : coordinates)
@@ -59,20 +48,24 @@ bool is_monomial(const ex& e) {
   return false;
 }
 
+// In canonical order and sign (leading term positive): factor() hands them over in GiNaC's
+// address-dependent operand order, and the branch search must not depend on that.
 std::vector<ex> irreducible_factors(const ex& p) {
-  ex f = factor(p);
+  ex f = factor_expanded(p);
   std::vector<ex> out;
   auto add = [&](const ex& e) {
     ex base = is_a<power>(e) ? e.op(0) : e;
     if (is_a<numeric>(base)) return;
+    base = sign_normalized(base);
     for (const auto& o : out)
-      if (o.is_equal(base) || o.is_equal(-base)) return;
+      if (o.is_equal(base)) return;
     out.push_back(base);
   };
   if (is_a<mul>(f))
     for (const auto& e : f) add(e);
   else
     add(f);
+  sort_canonically(out);
   return out;
 }
 
@@ -111,7 +104,7 @@ class Solver {
         ex quotient;
         if (divide(q, u, quotient)) known = true;
       }
-      if (!known) remaining.push_back(q);
+      if (!known) remaining.push_back(sign_normalized(q));  // normal() chose the numerator's sign
     }
     if (remaining.empty()) {
       out_.push_back(branch);
@@ -158,8 +151,8 @@ class Solver {
 
 std::set<std::string> keys_of(const ParameterSolution& s) {
   std::set<std::string> k;
-  for (const auto& [x, v] : s.assignments) k.insert(text_of(x) + "=" + text_of(v));
-  for (const auto& u : s.unsolved) k.insert(text_of(u) + "=0");
+  for (const auto& [x, v] : s.assignments) k.insert(to_text(x) + "=" + to_text(v));
+  for (const auto& u : s.unsolved) k.insert(to_text(sign_normalized(u)) + "=0");
   return k;
 }
 
@@ -181,26 +174,31 @@ std::vector<ex> coordinate_coefficients(const ex& reduced_polynomial, const std:
     for (const auto& t : p) add_term(t);
   else if (!p.is_zero())
     add_term(p);
-  std::vector<ex> out;
+  // In the order of the monomials' canonical text, not GiNaC's operand order.
+  std::vector<std::pair<std::string, ex>> keyed;
   for (auto& [m, c] : by_monomial) {
     ex e = c.expand();
-    if (!e.is_zero()) out.push_back(e);
+    if (!e.is_zero()) keyed.emplace_back(to_text(m), e);
   }
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return natural_less(a.first, b.first); });
+  std::vector<ex> out;
+  for (auto& [key, e] : keyed) out.push_back(e);
   return out;
 }
 
 std::string ParameterSolution::text() const {
   std::string out;
-  for (const auto& [x, v] : assignments) out += (out.empty() ? "" : " and ") + text_of(x) + " = " + text_of(factor(v));
-  for (const auto& u : unsolved) out += (out.empty() ? "" : " and ") + text_of(factor(u)) + " = 0";
+  for (const auto& [x, v] : assignments) out += (out.empty() ? "" : " and ") + to_text(x) + " = " + to_text(factor_expanded(v));
+  for (const auto& u : unsolved) out += (out.empty() ? "" : " and ") + to_text(sign_normalized(factor_expanded(u))) + " = 0";
   return out;
 }
 
 std::string ParameterSolution::latex() const {
   std::string out;
   for (const auto& [x, v] : assignments)
-    out += (out.empty() ? "" : " \\;\\wedge\\; ") + latex_of(x) + " = " + latex_of(factor(v));
-  for (const auto& u : unsolved) out += (out.empty() ? "" : " \\;\\wedge\\; ") + latex_of(factor(u)) + " = 0";
+    out += (out.empty() ? "" : " \\;\\wedge\\; ") + to_latex(x) + " = " + to_latex(factor_expanded(v));
+  for (const auto& u : unsolved)
+    out += (out.empty() ? "" : " \\;\\wedge\\; ") + to_latex(sign_normalized(factor_expanded(u))) + " = 0";
   return out;
 }
 

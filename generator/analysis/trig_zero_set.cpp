@@ -1,28 +1,17 @@
 #include "generator/analysis/trig_zero_set.hpp"
 
+#include "generator/symbolic/expression_printer.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <sstream>
 
 namespace recoverdyn::analysis {
 
 using namespace GiNaC;
 
 namespace {
-
-std::string text_of(const ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
-std::string latex_of(const ex& e) {
-  std::ostringstream s;
-  s << latex << e;
-  return s.str();
-}
 
 // The coordinates whose variables occur in e.
 std::vector<const Coordinate*> occurring(const ex& e, const std::vector<Coordinate>& coordinates) {
@@ -45,33 +34,22 @@ double wrap_degrees(double deg) {
   return deg;
 }
 
-// The sign of a term's numeric coefficient (GiNaC keeps a product's number as its last operand).
-bool negative_term(const ex& t) {
-  if (is_a<numeric>(t)) return ex_to<numeric>(t).is_negative();
-  if (is_a<mul>(t)) {
-    ex last = t.op(t.nops() - 1);
-    return is_a<numeric>(last) && ex_to<numeric>(last).is_negative();
-  }
-  return false;
-}
-
-// "-(n)/(d)" with factored numerator and denominator, a common minus sign pulled out.
+// "-(n)/(d)" with factored numerator and denominator. normal() and factor() choose the signs of
+// the parts from GiNaC's operand order, so each part is printed with its leading term positive
+// and the signs they gave up are pulled out in front.
 std::pair<std::string, std::string> ratio(const ex& value) {
   ex nd = value.normal().numer_denom();
-  ex num = nd.op(0).expand(), den = nd.op(1).expand();
-  bool negative = true;
-  if (is_a<add>(num)) {
-    for (const auto& t : num) negative = negative && negative_term(t);
-  } else {
-    negative = negative_term(num);
+  ex num = factor_expanded(nd.op(0)), den = factor_expanded(nd.op(1));
+  bool negative = false;
+  for (ex* part : {&num, &den}) {
+    ex positive = sign_normalized(*part);
+    if (!positive.is_equal(*part)) negative = !negative;
+    *part = positive;
   }
-  if (negative) num = (-num).expand();
-  num = factor(num);
-  den = factor(den);
   const std::string sign = negative ? "-" : "";
-  if (den.is_equal(1)) return {sign + "(" + text_of(num) + ")", sign + latex_of(num)};
-  return {sign + "(" + text_of(num) + ")/(" + text_of(den) + ")",
-          sign + "\\frac{" + latex_of(num) + "}{" + latex_of(den) + "}"};
+  if (den.is_equal(1)) return {sign + "(" + to_text(num) + ")", sign + to_latex(num)};
+  return {sign + "(" + to_text(num) + ")/(" + to_text(den) + ")",
+          sign + "\\frac{" + to_latex(num) + "}{" + to_latex(den) + "}"};
 }
 
 }  // namespace
@@ -101,7 +79,8 @@ std::string ZeroSet::summary() const {
 ZeroSet zero_set_of(const ex& numerator, const std::optional<ex>& symbolic_numerator,
                     const std::vector<Coordinate>& coordinates) {
   ZeroSet z;
-  ex p = numerator.expand();
+  // Only the zero set matters, not the sign, which canonical_numerator() leaves to GiNaC.
+  ex p = sign_normalized(numerator.expand());
   if (p.is_zero()) {
     z.kind = ZeroSet::Kind::everywhere;
     return z;
@@ -115,8 +94,8 @@ ZeroSet zero_set_of(const ex& numerator, const std::optional<ex>& symbolic_numer
   auto as_equation = [&] {
     z.kind = ZeroSet::Kind::equation;
     ex shown = canon.to_trig_functions(p);
-    z.equation = text_of(shown) + " = 0";
-    z.equation_latex = latex_of(shown) + " = 0";
+    z.equation = to_text(shown) + " = 0";
+    z.equation_latex = to_latex(shown) + " = 0";
     return z;
   };
   if (vars.size() != 1 || !vars.front()->trigonometric()) return as_equation();
@@ -132,8 +111,8 @@ ZeroSet zero_set_of(const ex& numerator, const std::optional<ex>& symbolic_numer
     if (!is_a<numeric>(A) || !is_a<numeric>(B) || !is_a<numeric>(D)) return as_equation();
     numeric disc = ex_to<numeric>(B * B - 4 * A * D);
     z.kind = ZeroSet::Kind::angles;
-    z.exact_form = text_of(canon.to_trig_functions(p)) + " = 0";
-    z.exact_form_latex = latex_of(canon.to_trig_functions(p)) + " = 0";
+    z.exact_form = to_text(canon.to_trig_functions(p)) + " = 0";
+    z.exact_form_latex = to_latex(canon.to_trig_functions(p)) + " = 0";
     if (disc.is_negative()) {
       z.kind = ZeroSet::Kind::never;
       return z;
@@ -158,11 +137,11 @@ ZeroSet zero_set_of(const ex& numerator, const std::optional<ex>& symbolic_numer
   const numeric A = ex_to<numeric>(a), B = ex_to<numeric>(b), D = ex_to<numeric>(d);
   z.kind = ZeroSet::Kind::angles;
   const std::string cq = "cos(" + q.name + ")", sq = "sin(" + q.name + ")";
-  const std::string cl = "\\cos " + latex_of(q.q), sl = "\\sin " + latex_of(q.q);
+  const std::string cl = "\\cos " + to_latex(q.q), sl = "\\sin " + to_latex(q.q);
   if (B.is_zero()) {
     ex value = -D / A;
-    z.exact_form = cq + " = " + text_of(value);
-    z.exact_form_latex = cl + " = " + latex_of(value);
+    z.exact_form = cq + " = " + to_text(value);
+    z.exact_form_latex = cl + " = " + to_latex(value);
     numeric v = ex_to<numeric>(value);
     if (abs(v) > 1) {
       z.kind = ZeroSet::Kind::never;
@@ -173,8 +152,8 @@ ZeroSet zero_set_of(const ex& numerator, const std::optional<ex>& symbolic_numer
     }
   } else if (A.is_zero()) {
     ex value = -D / B;
-    z.exact_form = sq + " = " + text_of(value);
-    z.exact_form_latex = sl + " = " + latex_of(value);
+    z.exact_form = sq + " = " + to_text(value);
+    z.exact_form_latex = sl + " = " + to_latex(value);
     numeric v = ex_to<numeric>(value);
     if (abs(v) > 1) {
       z.kind = ZeroSet::Kind::never;
@@ -185,8 +164,8 @@ ZeroSet zero_set_of(const ex& numerator, const std::optional<ex>& symbolic_numer
     }
   } else {
     ex lhs = a * cos(q.q) + b * sin(q.q);
-    z.exact_form = text_of(lhs) + " = " + text_of(-d);
-    z.exact_form_latex = latex_of(lhs) + " = " + latex_of(-d);
+    z.exact_form = to_text(lhs) + " = " + to_text(-d);
+    z.exact_form_latex = to_latex(lhs) + " = " + to_latex(-d);
     numeric R2 = A * A + B * B;
     if (D * D > R2) {
       z.kind = ZeroSet::Kind::never;

@@ -3,9 +3,10 @@
 #include "generator/analysis/decoupling_figure.hpp"
 #include "generator/analysis/decoupling_matrix.hpp"
 #include "generator/analysis/report.hpp"
-#include "generator/symbolic/trig_canonical.hpp"
 #include "generator/cli/cli_common.hpp"
 #include "generator/description/description_reader.hpp"
+#include "generator/symbolic/expression_printer.hpp"
+#include "generator/symbolic/trig_canonical.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -59,18 +59,6 @@ std::vector<double> parse_value_list(const std::string& text, const std::string&
   return out;
 }
 
-std::string to_text(const GiNaC::ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
-}
-
-std::string to_latex(const GiNaC::ex& e) {
-  std::ostringstream s;
-  s << GiNaC::latex << e;
-  return s.str();
-}
-
 namespace {
 
 // The temporary files write_file(s)_atomically has created and not yet renamed, for the signal

@@ -1,5 +1,6 @@
 // Shared plumbing of the recoverdyn subcommands: loading a robot with --set overrides,
-// reading value lists, printing expressions and writing output files atomically.
+// reading value lists and writing output files atomically (expressions are printed by
+// generator/symbolic/expression_printer.hpp).
 #pragma once
 
 #include "generator/description/robot_description.hpp"
@@ -28,9 +29,6 @@ std::map<std::string, GiNaC::ex> parse_overrides(const std::vector<std::string>&
 void apply_overrides(RobotDescription& robot, const std::map<std::string, GiNaC::ex>& overrides);
 // "0.1,-0.2,3" -> doubles; every value finite.
 std::vector<double> parse_value_list(const std::string& text, const std::string& option);
-
-std::string to_text(const GiNaC::ex& e);
-std::string to_latex(const GiNaC::ex& e);
 
 // Writes `content` to `path` through a temporary file and rename(): never a half-written file.
 void write_file_atomically(const std::string& path, const std::string& content);

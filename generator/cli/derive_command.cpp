@@ -3,6 +3,7 @@
 #include "generator/cli/cli_common.hpp"
 #include "generator/description/description_reader.hpp"
 #include "generator/dynamics/symbolic_dynamics.hpp"
+#include "generator/symbolic/expression_printer.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 #include "generator/symbolic/torus_identity.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
@@ -138,7 +139,7 @@ int run_derive(const DeriveOptions& o) {
     return 0;
   }
 
-  const char* eq = o.latex ? " = " : " = ";
+  const char* eq = " = ";
   std::cout << fmt::format("robot {} ({} base, {} geometry): coordinates {}\n", robot.name, to_string(robot.base.mode),
                            robot.geometry == Geometry::planar ? "planar" : "spatial", coordinate_list);
   std::cout << "notation: cN = cos(qN), sN = sin(qN), qNd = time derivative of qN\n\n";

@@ -37,13 +37,27 @@ struct GenerateCommandOptions {
   bool stats = false;
 };
 
-// The description as the generated files name it: relative to the working directory when it
-// lies below it (so output does not depend on where the checkout is), else the file name.
+// The description as the generated files name it, independent of the working directory (so
+// `generate` gives the same bytes wherever it runs): relative to the project that holds it - the
+// nearest enclosing directory with a `.git` entry (checkout, worktree or submodule), else the
+// outermost enclosing directory with a CMakeLists.txt (a source tree without git) - and the file
+// name alone when neither encloses it. The committed generated/ headers thus say
+// `robots/ur5.yaml`; --label overrides.
 std::string description_label(const std::string& path) {
   namespace fs = std::filesystem;
-  fs::path absolute = fs::absolute(path).lexically_normal();
-  fs::path relative = absolute.lexically_relative(fs::current_path());
-  if (!relative.empty() && *relative.begin() != "..") return relative.generic_string();
+  const fs::path absolute = fs::absolute(path).lexically_normal();
+  std::error_code ignored;
+  auto relative_to = [&](const fs::path& root) { return absolute.lexically_relative(root).generic_string(); };
+  for (fs::path dir = absolute.parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    if (fs::exists(dir / ".git", ignored)) return relative_to(dir);
+    if (dir == dir.root_path()) break;
+  }
+  fs::path cmake_top;
+  for (fs::path dir = absolute.parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    if (fs::exists(dir / "CMakeLists.txt", ignored)) cmake_top = dir;
+    if (dir == dir.root_path()) break;
+  }
+  if (!cmake_top.empty()) return relative_to(cmake_top);
   return absolute.filename().generic_string();
 }
 

@@ -31,7 +31,6 @@ struct Coordinate {
 
   // Does this coordinate appear in expressions through c and s?
   bool trigonometric() const;
-  std::string rate_name() const { return name + "_dot"; }
 };
 
 Coordinate make_coordinate(const std::string& name, CoordinateKind kind, bool is_base, bool actuated);
