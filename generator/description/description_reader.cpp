@@ -3,8 +3,6 @@
 #include "generator/description/description_error.hpp"
 #include "generator/description/dh_parameters.hpp"
 #include "generator/description/exact_number.hpp"
-#include "generator/description/overlay.hpp"
-#include "generator/description/urdf_reader.hpp"
 #include "support/yaml/field_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -546,9 +544,7 @@ RobotDescription Reader::read_root(const YAML::Node& root) {
 
 }  // namespace
 
-RobotDescription parse_robot_description(const std::string& yaml_text, const std::string& file_name) {
-  // An overlay (a YAML file with a top-level `urdf:` key) completes a URDF (overlay.hpp).
-  if (is_urdf_overlay(yaml_text)) return read_urdf_with_overlay_text(yaml_text, file_name);
+RobotDescription parse_robot_description_yaml(const std::string& yaml_text, const std::string& file_name) {
   Reader reader(file_name);
   return reader.guarded([&] { return reader.read(yaml_text); });
 }
@@ -556,15 +552,6 @@ RobotDescription parse_robot_description(const std::string& yaml_text, const std
 RobotDescription parse_robot_description_node(const YAML::Node& root, const std::string& file_name) {
   Reader reader(file_name);
   return reader.guarded([&] { return reader.read_root(root); });
-}
-
-RobotDescription read_robot_description(const std::string& path) {
-  if (is_urdf_path(path)) return read_urdf_description(path);  // urdf_reader.hpp
-  std::ifstream in(path);
-  if (!in) throw DescriptionError(path, 0, "", "cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_robot_description(buffer.str(), path);
 }
 
 }  // namespace recoverdyn

@@ -183,6 +183,54 @@ UrdfImport import_with_overlay(const Overlay& overlay, const std::string& urdf_t
   return imported;
 }
 
+namespace {
+
+// The overlay's fields are read by the description reader from the description tree; the
+// URDF's numbers are then taken from the exact in-memory import, except where the overlay made
+// one a design symbol.
+void take_exact(Parameter& read, const Parameter& exact) {
+  if (!read.symbol) read = exact;
+}
+void take_exact(Vector3P& read, const Vector3P& exact) {
+  for (int k = 0; k < 3; ++k) take_exact(read[k], exact[k]);
+}
+void take_exact(InertialData& read, const InertialData& exact) {
+  take_exact(read.mass, exact.mass);
+  take_exact(read.com, exact.com);
+  for (int k = 0; k < 6; ++k) take_exact(read.inertia[k], exact.inertia[k]);
+}
+
+void take_exact(const Overlay& o, JointPlacement& read, const JointPlacement& exact, const std::string& joint) {
+  take_exact(read.xyz, exact.xyz);
+  bool symbolic_rpy = read.rpy[0].symbol || read.rpy[1].symbol || read.rpy[2].symbol;
+  if (symbolic_rpy && exact.rotation)
+    fail(o, o.root["symbols"], "symbols",
+         "the origin of joint '" + joint + "' is composed through fixed joints; its rpy cannot be a design symbol");
+  take_exact(read.rpy, exact.rpy);
+  if (!symbolic_rpy) read.rotation = exact.rotation;
+}
+
+RobotDescription with_exact_urdf_numbers(const Overlay& o, RobotDescription read, const RobotDescription& exact) {
+  for (std::size_t k = 0; k < read.links.size() && k < exact.links.size(); ++k) {
+    take_exact(o, read.links[k].placement, exact.links[k].placement, read.links[k].joint_name);
+    take_exact(read.links[k].inertial, exact.links[k].inertial);
+  }
+  take_exact(o, read.mount, exact.mount, "mount");
+  take_exact(read.tip, exact.tip);
+  // A moving base's mass and inertia come from the overlay when it gives them.
+  YAML::Node base = o.root["base"];
+  bool overlay_mass = base.IsDefined() && base["mass"].IsDefined();
+  bool overlay_inertia = base.IsDefined() && base["inertia"].IsDefined();
+  if (read.base.mode != BaseMode::fixed && exact.base.mode == read.base.mode) {
+    if (!overlay_mass) take_exact(read.base.inertial.mass, exact.base.inertial.mass);
+    if (!overlay_inertia)
+      for (int k = 0; k < 6; ++k) take_exact(read.base.inertial.inertia[k], exact.base.inertial.inertia[k]);
+  }
+  return read;
+}
+
+}  // namespace
+
 RobotDescription read_urdf_with_overlay_text(const std::string& yaml_text, const std::string& file) {
   Overlay overlay = parse_overlay(yaml_text, file);
   // Only regular files: a device or FIFO (/dev/zero) would never end.
@@ -194,7 +242,7 @@ RobotDescription read_urdf_with_overlay_text(const std::string& yaml_text, const
   std::stringstream buffer;
   buffer << in.rdbuf();
   UrdfImport imported = import_with_overlay(overlay, buffer.str());
-  return parse_robot_description_node(imported.description, file);
+  return with_exact_urdf_numbers(overlay, parse_robot_description_node(imported.description, file), imported.model);
 }
 
 }  // namespace recoverdyn

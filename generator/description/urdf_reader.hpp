@@ -10,7 +10,10 @@
 // URDF files hold doubles; every number is taken as the shortest decimal that reads back to the
 // same double (what the author wrote), and angles within 1e-9 rad of a multiple of pi/4 as that
 // exact multiple, so a URDF written from exact decimals gives exactly the model of the YAML file.
-// The result is a YAML description tree (exact numbers as text), which the YAML reader validates.
+// Rotations stay exact (rational points of the circle for angles that are not quarter turns,
+// generator/symbolic/circle_point.hpp), also when composed through fixed joints. Every urdfdom
+// complaint is an error at the URDF element's line (urdf_chain.hpp). The description is built in
+// memory (`model`); the description tree beside it serves `recoverdyn import` and overlays.
 #pragma once
 
 #include "generator/description/robot_description.hpp"
@@ -31,8 +34,12 @@ struct UrdfImportOptions {
 };
 
 struct UrdfImport {
-  YAML::Node description;          // a recoverdyn robot description (docs/description_format.md)
+  // The description as a YAML tree (docs/description_format.md), for `recoverdyn import` and
+  // for completing by an overlay: exact numbers where their text is short, else 17-digit
+  // decimals; a rotation composed through fixed joints as its rpy angles (within 1e-15 rad).
+  YAML::Node description;
   std::vector<std::string> notes;  // what was ignored, merged or approximated
+  RobotDescription model;          // the exact description, built directly (no text)
 };
 
 // Throws DescriptionError (file, field, reason) for anything recoverdyn cannot model.

@@ -14,7 +14,7 @@ option(RECOVERDYN_PEERS_KDL "Cross-validate against Orocos KDL when it is instal
 set(target recoverdyn_peers_tests)
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(${target}
-  ${dir}/test_harness.cpp ${dir}/test_mujoco.cpp ${dir}/test_dart.cpp ${dir}/test_kdl.cpp
+  ${dir}/test_harness.cpp ${dir}/test_mujoco.cpp ${dir}/test_dart.cpp ${dir}/test_kdl.cpp ${dir}/test_urdf_arms.cpp
   ${dir}/support/peer_robot.cpp ${dir}/support/reference_robot.cpp ${dir}/support/agreement.cpp
   ${dir}/support/check_agreement.cpp
   $<TARGET_OBJECTS:recoverdyn_test_main>)
