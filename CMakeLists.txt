@@ -64,6 +64,7 @@ find_package(SUNDIALS 6 REQUIRED CONFIG)
 #   analysis     generator/analysis     dynamics description symbolic
 #   codegen      generator/codegen      dynamics model description symbolic runtime
 #                                       (it emits code against the runtime's kernel catalogue)
+#   compile      generator/compile      codegen description support runtime: robots compiled at run time
 #   cli          generator/cli          every layer  the `recoverdyn` executable
 include(cmake/RecoverdynLayers.cmake)
 recoverdyn_layer(support     DIRS support)
@@ -77,12 +78,13 @@ recoverdyn_layer(model       DIRS generator/model       GENERATOR USES descripti
 recoverdyn_layer(dynamics    DIRS generator/dynamics    GENERATOR USES model description symbolic)
 recoverdyn_layer(analysis    DIRS generator/analysis    GENERATOR USES dynamics description symbolic)
 recoverdyn_layer(codegen     DIRS generator/codegen     GENERATOR USES dynamics model description symbolic runtime)
+recoverdyn_layer(compile     DIRS generator/compile     GENERATOR USES codegen description support runtime)
 recoverdyn_layer(cli         DIRS generator/cli         GENERATOR EXCLUDE "generator/cli/main\\.cpp$"
-                 USES analysis codegen dynamics model description symbolic support robots runtime)
+                 USES compile analysis codegen dynamics model description symbolic support robots runtime)
 recoverdyn_layer_check()
 
 target_link_libraries(recoverdyn_support PUBLIC yaml-cpp)
-target_link_libraries(recoverdyn_runtime PUBLIC Eigen3::Eigen fmt::fmt Boost::boost)
+target_link_libraries(recoverdyn_runtime PUBLIC Eigen3::Eigen fmt::fmt Boost::boost ${CMAKE_DL_LIBS})
 target_link_libraries(recoverdyn_runtime PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                       SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 if(RECOVERDYN_WITH_GENERATOR)
@@ -93,6 +95,13 @@ if(RECOVERDYN_WITH_GENERATOR)
   # -- Emitted support code: generator/codegen/support/*.inc as string constants (cmake/EmbedText.cmake).
   include(cmake/EmbedText.cmake)
   recoverdyn_embed_text(recoverdyn_codegen recoverdyn::codegen::support_text generator/codegen/support)
+  # -- Robots compiled at run time (generator/compile): SHA-256 keys (OpenSSL), dlopen, and the
+  # runtime headers a generated table adapter includes, embedded (cmake/EmbedFiles.cmake).
+  find_package(OpenSSL REQUIRED)
+  target_link_libraries(recoverdyn_compile PUBLIC OpenSSL::Crypto yaml-cpp fmt::fmt ${CMAKE_DL_LIBS})
+  include(cmake/EmbedFiles.cmake)
+  recoverdyn_embed_files(recoverdyn_compile embedded_runtime_headers
+                         FILES runtime/model/kernel_table.hpp runtime/model/kernel_catalogue.def)
   target_link_libraries(recoverdyn_cli PUBLIC CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
   # Every generator layer at once, for tests, benchmarks and fuzz harnesses.

@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox                        # figures
   libbenchmark-dev                   # bench/
   liburdfdom-dev                     # URDF import (generator/description/urdf_reader.cpp)
+  libssl-dev                         # SHA-256 keys of the run-time robot cache (generator/compile)
   clang-14 libclang-rt-14-dev        # libFuzzer harnesses and sanitizer runtimes (fuzz/)
 )
 if [[ "${RECOVERDYN_WITH_PEERS:-1}" == 1 ]]; then

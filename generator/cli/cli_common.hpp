@@ -47,5 +47,7 @@ void register_generate(CLI::App& app, CommandRunner& run);
 void register_tune(CLI::App& app, CommandRunner& run);
 void register_import(CLI::App& app, CommandRunner& run);
 void register_export(CLI::App& app, CommandRunner& run);
+// `compile` and `cache` (generator/cli/compile_command.cpp).
+void register_compile(CLI::App& app, CommandRunner& run);
 
 }  // namespace recoverdyn::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::register_tune(app, run);
   cli::register_import(app, run);
   cli::register_export(app, run);
+  cli::register_compile(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,10 +1,13 @@
 // recoverdyn simulate SCENARIO.yaml [-o run.csv]: runs a scenario (robots/scenarios/*.yaml)
-// on the generated kernels linked into this binary (no compile step) and writes the sampled
-// run as CSV, atomically (temporary file + rename: an error or an interrupt leaves no half
+// on the generated kernels linked into this binary, or, for a robot that is not built in, on
+// kernels generated and compiled at run time into the robot cache (generator/compile/
+// robot_cache.hpp; the first run shows generating / compiling, later runs load the cached
+// library), with the scenario's `parameters:` set, and writes the sampled run as CSV, atomically (temporary file + rename: an error or an interrupt leaves no half
 // file). A run stopped early (singular controller, diverging motion) still writes the rows
 // so far, prints why, and exits with status 3.
 #include "generator/cli/cli_common.hpp"
 #include "generated/registry.hpp"
+#include "generator/compile/robot_cache.hpp"
 #include "runtime/scenario/scenario.hpp"
 
 #include <fmt/format.h>
@@ -60,9 +63,17 @@ class Progress {
 };
 
 int run_simulate(const SimulateOptions& o) {
-  runtime::Scenario scenario = runtime::load_scenario(
-      o.scenario, [](const std::string& name) { return generated::builtin_registry().find(name); });
+  compile::RobotCache cache;
+  auto lookup = [&](const runtime::RobotReference& robot) -> const runtime::KernelTable* {
+    if (const runtime::KernelTable* builtin = generated::builtin_registry().find(robot.name)) return builtin;
+    const runtime::KernelTable& table = cache.load(robot.file, [&](const std::string& line) {
+      if (!o.quiet) std::cerr << line << "\n";
+    });
+    return &table;
+  };
+  runtime::Scenario scenario = runtime::load_scenario(o.scenario, lookup);
   runtime::RobotModel model(*scenario.kernels);
+  runtime::apply_parameters(scenario, model);
   std::unique_ptr<runtime::Controller> controller = runtime::make_controller(scenario, model);
   runtime::Simulator simulator(model, *controller, scenario.setup);
   Progress progress(o.quiet);

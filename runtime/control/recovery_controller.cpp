@@ -19,6 +19,7 @@ RecoveryController::RecoveryController(const RobotModel& model, RecoveryGains ga
   const auto nz = static_cast<Eigen::Index>(z_.size());
   if (gains_.kp.size() != nz || gains_.kd.size() != nz || gains_.z_set_point.size() != nz)
     throw std::invalid_argument("recovery law: gains and set points need one entry per z coordinate");
+  kernel_ = model_.recovery_kernel(i, j);
 }
 
 std::string RecoveryController::description() const {
@@ -30,17 +31,24 @@ std::string RecoveryController::description() const {
                      names[gains_.failed_joint], names[gains_.sacrificed_joint], z);
 }
 
-ControlResult RecoveryController::compute(double, const Vector& q, const Vector& qd, Vector& tau) const {
+ControlResult RecoveryController::singular_result(const Vector& q) const {
   const int i = gains_.failed_joint, j = gains_.sacrificed_joint;
   const Matrix H = model_.mass_matrix(q);
-  const Vector bg = model_.bias(q, qd) + model_.gravity(q);  // C qd + g
-  const double hij = H(i, j);
-  const double coupling_scale = std::sqrt(std::abs(H(i, i) * H(j, j)));
-  if (!(std::abs(hij) >= gains_.singular_threshold * coupling_scale))
-    return ControlResult::singular(fmt::format(
-        "recovery law singular: the coupling h_{}{} = {:.3e} between failed joint {} and sacrificed joint {} "
-        "is below {:.1e} sqrt(h_ii h_jj) (eq. 9 divides by it)",
-        i + 1, j + 1, hij, model_.coordinate_names()[i], model_.coordinate_names()[j], gains_.singular_threshold));
+  return ControlResult::singular(fmt::format(
+      "recovery law singular: the coupling h_{}{} = {:.3e} between failed joint {} and sacrificed joint {} "
+      "is below {:.1e} sqrt(h_ii h_jj) (eq. 9 divides by it)",
+      i + 1, j + 1, H(i, j), model_.coordinate_names()[i], model_.coordinate_names()[j], gains_.singular_threshold));
+}
+
+ControlResult RecoveryController::compute(double, const Vector& q, const Vector& qd, Vector& tau) const {
+  if (kernel_) {
+    const KernelStatus status = model_.failure_recovery_torque(*kernel_, q, qd, gains_.z_set_point, gains_.kp, gains_.kd,
+                                                               gains_.singular_threshold, tau);
+    return status == KernelStatus::ok ? ControlResult::success() : singular_result(q);
+  }
+  const int i = gains_.failed_joint, j = gains_.sacrificed_joint;
+  const Matrix H = model_.mass_matrix(q);
+  if (recovery_law_singular(H(i, j), H(i, i), H(j, j), gains_.singular_threshold)) return singular_result(q);
   const auto nz = static_cast<Eigen::Index>(z_.size());
   Vector z_error(nz), z_rate(nz);
   for (Eigen::Index k = 0; k < nz; ++k) {
@@ -49,6 +57,8 @@ ControlResult RecoveryController::compute(double, const Vector& q, const Vector&
   }
   // Commanded z acceleration (eq. 12 makes the closed loop exactly this).
   const Vector zdd = gains_.kp.cwiseProduct(z_error) - gains_.kd.cwiseProduct(z_rate);
+  const Vector bg = model_.bias(q, qd) + model_.gravity(q);  // C qd + g
+  const double hij = H(i, j);
   tau = Vector::Zero(model_.dof());
   for (std::size_t rr = 0; rr < rows_.size(); ++rr) {
     const int r = rows_[rr];

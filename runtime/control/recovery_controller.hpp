@@ -8,10 +8,14 @@
 //     tau~ = C~ + H~ (Kp (z_des - z) - Kd zd)
 // makes zdd = Kp (z_des - z) - Kd zd exactly. (Eq. 20 as printed has a minus in front of H~; with
 // eq. 18 that would give q1dd = -(Kp e - Kd q1d), which is unstable, so the sign of eq. 12 is used.)
-// When |h_ij| becomes small relative to sqrt(h_ii h_jj) the law (1 / h_ij) is singular.
+// When |h_ij| becomes small relative to sqrt(h_ii h_jj) the law (1 / h_ij) is singular
+// (recovery_singularity.hpp, the one test the generated kernels apply too).
+// The law is the robot's generated failure_recovery_torque_* kernel of the pair (i, j) when its
+// table has one; otherwise (hand-written tables) the same equations evaluated here from H and b.
 #pragma once
 
 #include "runtime/control/controller.hpp"
+#include "runtime/control/recovery_singularity.hpp"
 
 #include <vector>
 
@@ -23,7 +27,7 @@ struct RecoveryGains {
   // Per z coordinate, in the order of z = all coordinates except j (ascending index).
   Vector kp, kd, z_set_point;
   // Singular when |h_ij| < threshold * sqrt(h_ii h_jj) (a scale-free measure of the coupling).
-  double singular_threshold = 1e-3;
+  double singular_threshold = default_recovery_singular_threshold;
 };
 
 class RecoveryController : public Controller {
@@ -32,6 +36,8 @@ class RecoveryController : public Controller {
   std::string description() const override;
   ControlResult compute(double t, const Vector& q, const Vector& qd, Vector& tau) const override;
   const std::vector<int>& z_indices() const { return z_; }
+  // True when compute() calls the robot's generated eq. (12) kernel.
+  bool uses_generated_kernel() const { return kernel_ != nullptr; }
   const RecoveryGains& gains() const { return gains_; }
 
  private:
@@ -39,6 +45,9 @@ class RecoveryController : public Controller {
   RecoveryGains gains_;
   std::vector<int> z_;  // coordinates in z
   std::vector<int> rows_;  // equations kept (all but i) = joints whose torques are commanded
+  const RecoveryKernels* kernel_ = nullptr;  // the generated law of (i, j), if any
+
+  ControlResult singular_result(const Vector& q) const;
 };
 
 }  // namespace recoverdyn::runtime

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -82,6 +83,7 @@ class Reader : public yaml::FieldReader {
   }
 
   void read_robot(const YAML::Node& root);
+  void read_parameters(const YAML::Node& node);
   void read_failed(const YAML::Node& root);
   void read_initial(const YAML::Node& node);
   void read_integrator(const YAML::Node& node);
@@ -101,13 +103,14 @@ class Reader : public yaml::FieldReader {
 Scenario Reader::read(const std::string& source) {
   const YAML::Node root = parse(source);
   if (!root.IsMap()) fail(root, "", "a scenario is a YAML mapping (scenario:, robot:, controller:, ...)");
-  check_keys(root, "", {"scenario", "description", "robot", "failed_joints", "controller", "initial", "duration",
-                        "output_period", "integrator"});
+  check_keys(root, "", {"scenario", "description", "robot", "parameters", "failed_joints", "controller", "initial",
+                        "duration", "output_period", "integrator"});
   s_.file = file();
   s_.name = root["scenario"].IsDefined() ? text(root["scenario"], "scenario")
                                          : std::filesystem::path(file()).stem().string();
   if (root["description"].IsDefined()) s_.description = text(root["description"], "description");
   read_robot(root);
+  if (root["parameters"].IsDefined()) read_parameters(root["parameters"]);
   read_failed(root);
   s_.setup.q0 = Vector::Zero(model_->dof());
   s_.setup.qd0 = Vector::Zero(model_->dof());
@@ -143,7 +146,7 @@ void Reader::read_robot(const YAML::Node& root) {
   if (!robot.IsMap() || !robot["robot"].IsDefined() || !robot["robot"].IsScalar())
     fail(node, "robot", "'" + s_.robot_file + "' has no `robot:` name");
   s_.robot_name = robot["robot"].Scalar();
-  s_.kernels = lookup_ ? lookup_(s_.robot_name) : nullptr;
+  s_.kernels = lookup_ ? lookup_(RobotReference{s_.robot_name, s_.robot_file}) : nullptr;
   if (!s_.kernels)
     fail(node, "robot", "robot '" + s_.robot_name + "' has no generated kernels in this build (generated/" +
                             s_.robot_name + "/); run `recoverdyn generate` for it and rebuild");
@@ -151,6 +154,29 @@ void Reader::read_robot(const YAML::Node& root) {
     model_ = std::make_unique<RobotModel>(*s_.kernels);
   } catch (const std::invalid_argument& e) {
     fail(node, "robot", e.what());
+  }
+}
+
+// Design parameters of the robot's kernels (the description's symbols), set for this run only:
+// the kernels take them at every call, so nothing is regenerated.
+void Reader::read_parameters(const YAML::Node& node) {
+  if (!node.IsMap()) fail(node, "parameters", "expected a mapping of design parameters, e.g. {l2: 0.3}");
+  const auto& names = model_->parameter_names();
+  for (const auto& kv : node) {
+    const std::string name = key_name(kv.first, "parameters");
+    const std::string field = "parameters." + name;
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      fail(kv.first, field, "'" + name + "' is not a design parameter of robot " + s_.robot_name +
+                                (list.empty() ? " (it has none: every value is folded into its kernels)"
+                                              : " (" + list + ")"));
+    }
+    for (const auto& [previous, value] : s_.parameters)
+      if (previous == name) fail(kv.first, field, "set twice");
+    const double value = number(kv.second, field);
+    s_.parameters.emplace_back(name, value);
+    model_->set_parameter(name, value);
   }
 }
 
@@ -502,6 +528,10 @@ void Reader::read_recovery(const YAML::Node& node) {
 }
 
 }  // namespace
+
+void apply_parameters(const Scenario& scenario, RobotModel& model) {
+  for (const auto& [name, value] : scenario.parameters) model.set_parameter(name, value);
+}
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const KernelLookup& lookup) {
   Reader reader(file, lookup);

@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace recoverdyn::runtime {
@@ -46,6 +47,9 @@ struct Scenario {
   std::string robot_file;   // resolved path of the robot description
   std::string robot_name;   // its `robot` field: the kernel table's name
   const KernelTable* kernels = nullptr;
+  // `parameters:` values of the robot's design parameters for this run, in file order
+  // (apply_parameters sets them on a model; the kernels take them at every call).
+  std::vector<std::pair<std::string, double>> parameters;
   std::vector<std::string> failed_joints;
   ControlLaw law = ControlLaw::none;
   std::vector<PdTerm> pd_terms;  // law == pd
@@ -56,12 +60,23 @@ struct Scenario {
   SimulationSetup setup;
 };
 
-using KernelLookup = std::function<const KernelTable*(const std::string& robot_name)>;
+// What a lookup is asked for: the description's `robot` name and the description file (so a
+// lookup may compile a robot that is not built in, generator/compile/robot_cache.hpp). Converts
+// to the name, so a lookup by name alone is a function of `const std::string&`.
+struct RobotReference {
+  std::string name;
+  std::string file;
+  operator const std::string&() const { return name; }
+};
+using KernelLookup = std::function<const KernelTable*(const RobotReference& robot)>;
 
 // Reads and validates a scenario; robot kernels are looked up by name through `lookup` (the
 // caller's robots, e.g. a KernelRegistry; the runtime has no list of its own). Throws ScenarioError.
 Scenario load_scenario(const std::string& path, const KernelLookup& lookup);
 Scenario parse_scenario(const std::string& text, const std::string& file, const KernelLookup& lookup);
+
+// Sets the scenario's `parameters:` on a model of its robot.
+void apply_parameters(const Scenario& scenario, RobotModel& model);
 
 // The controller the scenario describes, over `model` (which must outlive it).
 std::unique_ptr<Controller> make_controller(const Scenario& scenario, const RobotModel& model);

@@ -32,6 +32,7 @@ ScenarioRun run_scenario(const std::string& name, const runtime::KernelLookup& l
   ScenarioRun run{runtime::load_scenario(scenario_path(name), lookup), {}};
   edit(run.scenario);
   runtime::RobotModel model(*run.scenario.kernels);
+  runtime::apply_parameters(run.scenario, model);
   auto controller = runtime::make_controller(run.scenario, model);
   runtime::Simulator simulator(model, *controller, run.scenario.setup);
   run.result = simulator.run();
