@@ -4,7 +4,7 @@
 // address randomization (generator/cli/deterministic_process.cpp) for what follows GiNaC's
 // order (tape evaluation, parts of the emitted code). Every command runs several times with
 // randomization on and once with it off; all runs must print the same bytes (the analysis' own
-// wall time, JSON key "seconds", excepted).
+// wall time, JSON key "seconds" and "analysis time" in the text report, excepted).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -47,6 +47,7 @@ std::string run(const std::string& arguments, bool randomized) {
   char buffer[4096];
   while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
   REQUIRE(pclose(pipe) == 0);
+  out = std::regex_replace(out, std::regex("analysis time [0-9.]+ s"), "analysis time _ s");  // text report
   return std::regex_replace(out, std::regex("\"seconds\": [0-9.e+-]+"), "\"seconds\": _");
 }
 
