@@ -30,7 +30,8 @@ int run_evaluate(const EvaluateOptions& o) {
   RobotDescription robot = read_robot_description(o.robot);
   auto overrides = parse_overrides(o.set);
   apply_overrides(robot, overrides);
-  SymbolicDynamics d = derive_dynamics(robot);
+  // C qd is differentiated numerically on the tape: no Christoffel symbols (cubic in n) needed.
+  SymbolicDynamics d = derive_dynamics(robot, DerivationOptions{false});
   const std::size_t n = d.dof();
   std::vector<double> q = o.q.empty() ? std::vector<double>(n, 0.0) : parse_value_list(o.q, "--q");
   std::vector<double> qd = o.qd.empty() ? std::vector<double>(n, 0.0) : parse_value_list(o.qd, "--qd");

@@ -1,6 +1,8 @@
 // Numeric values of the symbolic model at a state, straight from the symbolic expressions
-// (compiled once to an ExpressionTape). This is `recoverdyn evaluate` and the reference the
-// generated kernels are tested against.
+// (compiled once to an ExpressionTape, one slot per shared subexpression). This is `recoverdyn
+// evaluate` and the reference the generated kernels are tested against. C(q, qd) qd comes from
+// automatic differentiation of H on the tape, so the model may be derived without the
+// Christoffel symbols (DerivationOptions{false}): the cost stays linear in the size of H's DAG.
 #pragma once
 
 #include "generator/dynamics/symbolic_dynamics.hpp"
@@ -27,6 +29,8 @@ struct NumericDynamics {
   std::optional<std::vector<double>> damping_force;  // flexible joints: dD/dTheta_dot (eq. 16b)
 };
 
+class TapePoint;
+
 class DynamicsEvaluator {
  public:
   // overrides: design symbol -> exact value (defaults otherwise).
@@ -36,6 +40,12 @@ class DynamicsEvaluator {
   std::size_t tape_size() const { return tape_->size(); }
 
  private:
+  struct CoordinateInputs {
+    int c = -1, s = -1, q = -1;  // tape input indices (c, s: trigonometric coordinates only)
+  };
+  std::vector<double> velocity_products(const TapePoint& point, const std::vector<double>& in,
+                                        const std::vector<double>& qd) const;
+  std::vector<CoordinateInputs> coordinate_inputs_;
   const SymbolicDynamics& dynamics_;
   std::vector<GiNaC::symbol> inputs_;
   std::vector<double> parameter_values_;

@@ -61,9 +61,26 @@ std::vector<symbol> SymbolicDynamics::parameter_symbols() const {
   return out;
 }
 
-SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
+SymbolicDynamics derive_dynamics(const RobotDescription& robot, const DerivationOptions& options) {
   SymbolicDynamics d;
   d.robot = &robot;
+  d.christoffel_terms = options.christoffel;
+  // C and C qd from the Christoffel symbols of H (or zero, to be differentiated numerically);
+  // the Euler-Poincare terms of a quasi-velocity base are added to both and kept apart.
+  auto derive_velocity_terms = [&d, &options] {
+    const unsigned dim = d.inertia.rows();
+    if (options.christoffel) {
+      d.velocity = velocity_terms(d.inertia, d.coordinates);
+    } else {
+      d.velocity.coriolis = matrix(dim, dim);
+      d.velocity.bias = matrix(dim, 1);
+    }
+    d.euler_poincare_bias = matrix(dim, 1);
+  };
+  auto add_euler_poincare_bias = [&d](unsigned row, const ex& e) {
+    d.velocity.bias(row, 0) += e;
+    d.euler_poincare_bias(row, 0) += e;
+  };
   d.kinematics = build_kinematics(robot);
   const KinematicModel& kin = d.kinematics;
   const bool planar = robot.geometry == Geometry::planar;
@@ -76,7 +93,7 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
       d.coordinates = chain;
       d.full_blocks = mass_matrix_blocks(kin, false);
       d.inertia = d.full_blocks.full;
-      d.velocity = velocity_terms(d.inertia, d.coordinates);
+      derive_velocity_terms();
       break;
     }
     case BaseMode::free_floating: {
@@ -84,7 +101,7 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
       d.full_blocks = mass_matrix_blocks(kin, true);
       d.free_floating = reduce_free_floating(d.full_blocks, kin.total_mass);
       d.inertia = d.free_floating->reduced_inertia;
-      d.velocity = velocity_terms(d.inertia, d.coordinates);
+      derive_velocity_terms();
       break;
     }
     case BaseMode::attitude_controlled: {
@@ -104,7 +121,7 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
       }
       d.coordinates = base;
       d.coordinates.insert(d.coordinates.end(), chain.begin(), chain.end());
-      d.velocity = velocity_terms(d.inertia, d.coordinates);
+      derive_velocity_terms();
       if (!planar) {
         // Euler-Poincare term of the rotation group: torque rows gain w x p_w (p = H nu).
         const unsigned dim = 3 + n;
@@ -118,7 +135,7 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
             d.velocity.coriolis(r, c) += -spw(r, c);
             torque += -spw(r, c) * nu(c, 0);
           }
-          d.velocity.bias(r, 0) += torque;
+          add_euler_poincare_bias(r, torque);
         }
       }
       break;
@@ -143,7 +160,7 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
         d.inertia = Hw;
         d.coordinates = base;
         d.coordinates.insert(d.coordinates.end(), chain.begin(), chain.end());
-        d.velocity = velocity_terms(d.inertia, d.coordinates);
+        derive_velocity_terms();
       } else {
         // Base twist in the base frame as quasi-velocities: H does not depend on the base pose,
         // and the base rows gain the Euler-Poincare terms
@@ -161,7 +178,7 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
         d.inertia = d.full_blocks.full;
         d.coordinates = base;
         d.coordinates.insert(d.coordinates.end(), chain.begin(), chain.end());
-        d.velocity = velocity_terms(d.inertia, d.coordinates);
+        derive_velocity_terms();
         const unsigned dim = 6 + n;
         matrix nu(dim, 1);
         for (unsigned i = 0; i < dim; ++i) nu(i, 0) = d.coordinates[i].qd;
@@ -181,8 +198,8 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot) {
             force += -spv(r, c) * nu(3 + c, 0);
             torque += -spv(r, c) * nu(c, 0) - spw(r, c) * nu(3 + c, 0);
           }
-          d.velocity.bias(r, 0) += force;
-          d.velocity.bias(3 + r, 0) += torque;
+          add_euler_poincare_bias(r, force);
+          add_euler_poincare_bias(3 + r, torque);
         }
       }
       break;

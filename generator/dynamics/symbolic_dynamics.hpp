@@ -27,6 +27,9 @@ struct SymbolicDynamics {
   GiNaC::ex kinetic_energy;             // 1/2 qd^T H qd
   VelocityTerms velocity;               // Christoffel symbols, C, C qd (with the Euler-Poincare
                                         // terms of a quasi-velocity base folded into C)
+  bool christoffel_terms = true;        // false: `velocity` holds the Euler-Poincare terms only
+  GiNaC::matrix euler_poincare_bias;    // n x 1: the part of C qd that is not sum c_ijk qd_j qd_k
+                                        // (quasi-velocity bases; zero otherwise)
   std::optional<GiNaC::matrix> gravity;      // g(q) = dV/dq for fixed bases in a gravity field
   GiNaC::ex potential_energy = 0;            // gravity + elastic
   // Flexible joints (paper 2): coordinates are [base..., q, theta_m]; the equations of motion are
@@ -45,6 +48,13 @@ struct SymbolicDynamics {
   std::size_t dof() const { return coordinates.size(); }
 };
 
-SymbolicDynamics derive_dynamics(const RobotDescription& robot);
+// christoffel = false skips the Christoffel symbols and C (n^3 symbolic derivatives of H, the
+// dominant cost for long chains) for callers that differentiate H numerically
+// (numeric_evaluation.hpp); everything else is derived as usual.
+struct DerivationOptions {
+  bool christoffel = true;
+};
+
+SymbolicDynamics derive_dynamics(const RobotDescription& robot, const DerivationOptions& options = {});
 
 }  // namespace recoverdyn

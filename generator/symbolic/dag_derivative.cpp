@@ -6,11 +6,23 @@ namespace recoverdyn {
 
 using namespace GiNaC;
 
+bool DagDifferentiator::depends(const ex& e) {
+  if (is_a<symbol>(e)) return e.is_equal(x_);
+  if (is_a<numeric>(e)) return false;
+  const basic* node = &ex_to<basic>(e);
+  if (auto it = depends_.find(node); it != depends_.end()) return it->second;
+  bool any = false;
+  for (std::size_t i = 0; i < e.nops() && !any; ++i) any = depends(e.op(i));
+  held_.push_back(e);
+  depends_.emplace(node, any);
+  return any;
+}
+
 ex DagDifferentiator::operator()(const ex& e) {
-  if (!e.has(x_)) return 0;
   if (is_a<symbol>(e)) return e.is_equal(x_) ? ex(1) : ex(0);
-  auto it = memo_.find(e);
-  if (it != memo_.end()) return it->second;
+  if (!depends(e)) return 0;
+  const basic* node = &ex_to<basic>(e);
+  if (auto it = memo_.find(node); it != memo_.end()) return it->second;
   ex d;
   if (is_a<add>(e)) {
     exvector terms;
@@ -38,7 +50,8 @@ ex DagDifferentiator::operator()(const ex& e) {
   } else {
     d = e.diff(x_);  // functions and anything else: GiNaC's rule (rare here)
   }
-  memo_.emplace(e, d);
+  held_.push_back(e);
+  memo_.emplace(node, d);
   return d;
 }
 

@@ -32,8 +32,25 @@ ExpressionTape::ExpressionTape(const std::vector<symbol>& inputs, const std::vec
   for (const ex& e : outputs) outputs_.push_back(compile(e));
 }
 
+std::size_t ExpressionTape::OperationKeyHash::operator()(const OperationKey& k) const {
+  std::size_t h = static_cast<std::size_t>(k.kind) * 0x9e3779b97f4a7c15ULL ^ static_cast<std::size_t>(k.exponent);
+  for (int a : k.args) h = (h ^ static_cast<std::size_t>(a)) * 0x100000001b3ULL;
+  return h;
+}
+
 int ExpressionTape::compile(const ex& e) {
-  if (auto it = slot_of_.find(e); it != slot_of_.end()) return it->second;
+  const basic* node = &ex_to<basic>(e);
+  if (auto it = slot_of_node_.find(node); it != slot_of_node_.end()) return it->second;
+  int slot = compile_node(e);
+  visited_.push_back(e);
+  slot_of_node_.emplace(node, slot);
+  return slot;
+}
+
+int ExpressionTape::compile_node(const ex& e) {
+  const bool operation = is_a<add>(e) || is_a<mul>(e) || is_a<power>(e);
+  if (!operation)
+    if (auto it = slot_of_.find(e); it != slot_of_.end()) return it->second;
   TapeOp op;
   auto make_constant = [&](TapeOp& c) {
     ex value = e.evalf();
@@ -49,7 +66,7 @@ int ExpressionTape::compile(const ex& e) {
   if (is_a<symbol>(e)) {
     throw std::logic_error("ExpressionTape: expression contains an unbound symbol " +
                            ex_to<symbol>(e).get_name());
-  } else if (is_a<add>(e) || is_a<mul>(e) || is_a<power>(e)) {
+  } else if (operation) {
     op.kind = is_a<add>(e) ? TapeOp::Kind::add : is_a<mul>(e) ? TapeOp::Kind::mul : TapeOp::Kind::pow;
     std::size_t n = op.kind == TapeOp::Kind::pow ? 1 : e.nops();
     bool all_constant = true;
@@ -73,9 +90,16 @@ int ExpressionTape::compile(const ex& e) {
   } else {
     make_constant(op);  // numbers, Pi, functions of constants
   }
+  if (op.kind == TapeOp::Kind::constant) {
+    if (auto it = slot_of_.find(e); it != slot_of_.end()) return it->second;
+  } else {
+    OperationKey key{op.kind, op.exponent, op.args};
+    if (auto it = slot_of_operation_.find(key); it != slot_of_operation_.end()) return it->second;
+    slot_of_operation_.emplace(std::move(key), static_cast<int>(ops_.size()));
+  }
   int slot = static_cast<int>(ops_.size());
+  if (op.kind == TapeOp::Kind::constant) slot_of_.emplace(e, slot);
   ops_.push_back(std::move(op));
-  slot_of_.emplace(e, slot);
   return slot;
 }
 

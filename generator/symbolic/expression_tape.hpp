@@ -1,5 +1,8 @@
 // A straight-line program compiled from a set of shared expression DAGs: each distinct
-// subexpression becomes one slot, evaluated once. It serves numeric evaluation (doubles),
+// subexpression becomes one slot, evaluated once. Compilation visits every node of the DAG once
+// (by address) and merges equal operations by their operands' slots (hash-consing), so it is
+// linear in the DAG size; GiNaC's structural is_equal on deep DAGs built twice walks them as
+// trees, which is exponential in a chain's length. It serves numeric evaluation (doubles),
 // exact evaluation (GiNaC numbers, for identity testing at rational points) and code emission.
 #pragma once
 
@@ -45,11 +48,27 @@ class ExpressionTape {
   std::vector<GiNaC::ex> evaluate_exact(const std::vector<GiNaC::ex>& input_values) const;
 
  private:
+  struct OperationKey {
+    TapeOp::Kind kind;
+    long exponent;
+    std::vector<int> args;
+    bool operator==(const OperationKey& o) const { return kind == o.kind && exponent == o.exponent && args == o.args; }
+  };
+  struct OperationKeyHash {
+    std::size_t operator()(const OperationKey& k) const;
+  };
   int compile(const GiNaC::ex& e);
+  int compile_node(const GiNaC::ex& e);
   std::vector<GiNaC::symbol> inputs_;
   std::vector<TapeOp> ops_;
   std::vector<int> outputs_;
+  // inputs and constants: structural (cheap to compare); operations: by operand slots.
   std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> slot_of_;
+  std::unordered_map<OperationKey, int, OperationKeyHash> slot_of_operation_;
+  // Nodes already compiled, by address; `visited_` keeps them alive so no address is reused
+  // (GiNaC builds the operands of sums afresh on each op()).
+  std::unordered_map<const GiNaC::basic*, int> slot_of_node_;
+  std::vector<GiNaC::ex> visited_;
 };
 
 }  // namespace recoverdyn
