@@ -1132,12 +1132,12 @@ void end_effector_jacobian(const double* q, double* J, const Parameters& /*p*/) 
   const double t25 = 5.0 * s_q2 * s_q3 * s_q1;
   const double t26 = 5.0 * c_q2 * s_q1 * c_q3;
   const double t27 = t24 - t25 + t26;
-  const double t28 = 0.1 * s_q1 * t27;
+  const double t28 = 0.1 * t27 * s_q1;
   const double t29 = t23 + t28;
   const double t30 = s_q2 * s_q3 * c_q1;
   const double t31 = c_q2 * c_q1 * c_q3;
   const double t32 = t30 - t31;
-  const double t33 = 0.5 * c_q1 * t32;
+  const double t33 = 0.5 * t32 * c_q1;
   const double t34 = s_q2 * s_q3 * s_q1;
   const double t35 = c_q2 * s_q1 * c_q3;
   const double t36 = t34 - t35;
