@@ -17,8 +17,9 @@ using namespace recoverdyn::peers;
 
 namespace {
 
-const char* const kUrdfRobots[] = {"panda", "kinova_gen3", "unitree_z1", "talos_left_arm",
-                                   "panda_free_floating", "kinova_gen3_free_floating",
+// The Panda (a prismatic finger) is not here: the peer models are built for revolute joints
+// only (tests/peers/support); it is read and evaluated by tests/inputs.
+const char* const kUrdfRobots[] = {"kinova_gen3", "unitree_z1", "talos_left_arm", "kinova_gen3_free_floating",
                                    "iiwa7_free_floating_general_angles"};
 
 }  // namespace
