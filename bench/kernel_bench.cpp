@@ -8,6 +8,9 @@
 //                      which needs the full H and a Schur complement); peers: joint-space H
 //                      (free joint: the full (6+N)^2 H, sparse qM for MuJoCo).
 //   bias               recoverdyn: bias (C qd) + gravity (g); peers: their RNEA at zero acceleration.
+//   nonlinear_effects  recoverdyn only: the fused C qd + g, one program (compared with the peers' bias).
+//   dynamics           recoverdyn only: the fused H and C qd + g at one state (compared with the sum
+//                      of the peers' mass_matrix and bias calls).
 //   inverse_dynamics   tau = H qdd + C qd + g (recoverdyn free-floating: H* qdd + c* on the
 //                      zero-momentum manifold; peers: the full RNEA with the base acceleration).
 //   forward_dynamics   qdd for given tau (free-floating: zero base force, joints' accelerations).
@@ -106,6 +109,23 @@ void register_recoverdyn(Robot& r) {
       benchmark::DoNotOptimize(g.data());
     });
   });
+  if (t->nonlinear_effects)
+    benchmark::RegisterBenchmark(("nonlinear_effects" + suffix).c_str(), [&r, t, n](benchmark::State& st) {
+      std::vector<double> h(n);
+      run_loop(st, [&](int k) {
+        t->nonlinear_effects(r.states.q[k].data(), joint_part(r.states, r.states.nu[k]), h.data(), nullptr);
+        benchmark::DoNotOptimize(h.data());
+      });
+    });
+  if (t->dynamics)
+    benchmark::RegisterBenchmark(("dynamics" + suffix).c_str(), [&r, t, n](benchmark::State& st) {
+      std::vector<double> H(n * n), h(n);
+      run_loop(st, [&](int k) {
+        t->dynamics(r.states.q[k].data(), joint_part(r.states, r.states.nu[k]), H.data(), h.data(), nullptr);
+        benchmark::DoNotOptimize(H.data());
+        benchmark::DoNotOptimize(h.data());
+      });
+    });
   benchmark::RegisterBenchmark(("inverse_dynamics" + suffix).c_str(), [&r, t, n](benchmark::State& st) {
     std::vector<double> tau(n);
     run_loop(st, [&](int k) {

@@ -7,11 +7,22 @@
 import json
 import sys
 
-KERNELS = ["mass_matrix", "bias", "inverse_dynamics", "forward_dynamics", "full_mass_matrix"]
+KERNELS = ["mass_matrix", "bias", "nonlinear_effects", "dynamics", "inverse_dynamics", "forward_dynamics",
+           "full_mass_matrix"]
 ROBOTS = ["pd1991_free_floating", "iiwa7_fixed", "iiwa7_free_floating", "rx90_general"]
 ENGINES = ["recoverdyn", "MuJoCo", "DART", "KDL"]
-# Issue 7: recoverdyn <= this fraction of MuJoCo's time (3x faster than Pinocchio's estimate).
-MUJOCO_TARGET = {"mass_matrix": 0.17, "inverse_dynamics": 0.20, "forward_dynamics": 0.30}
+# recoverdyn <= this fraction of MuJoCo's time (the constant-factor targets of the scaling work;
+# bias + gravity against MuJoCo's RNEA at zero acceleration).
+MUJOCO_TARGET = {"mass_matrix": 0.10, "inverse_dynamics": 0.10, "bias": 0.10, "nonlinear_effects": 0.10,
+                 "forward_dynamics": 0.17}
+# The peers' counterpart of a recoverdyn-only kernel: their sum of these calls.
+PEER_KERNELS = {"full_mass_matrix": ["mass_matrix"], "nonlinear_effects": ["bias"],
+                "dynamics": ["mass_matrix", "bias"]}
+
+
+def peer_time(times, kernel, robot, engine):
+    parts = [times.get((k, robot, engine)) for k in PEER_KERNELS.get(kernel, [kernel])]
+    return None if any(t is None for t in parts) else sum(parts)
 
 
 def kernels(path):
@@ -34,14 +45,14 @@ def kernels(path):
             cells = [f"{rd:.0f}"]
             peers = []
             for engine in ENGINES[1:]:
-                t = times.get((kernel if kernel != "full_mass_matrix" else "mass_matrix", robot, engine))
+                t = peer_time(times, kernel, robot, engine)
                 if t is None:
                     cells.append("-")
                 else:
                     peers.append(t)
                     cells.append(f"{t:.0f} ({t / rd:.1f}x)")
             fastest = f"{rd / min(peers):.2f}" if peers else "-"
-            mj = times.get((kernel if kernel != "full_mass_matrix" else "mass_matrix", robot, "MuJoCo"))
+            mj = peer_time(times, kernel, robot, "MuJoCo")
             target = MUJOCO_TARGET.get(kernel if kernel != "full_mass_matrix" else "mass_matrix")
             vs = "-"
             if mj:

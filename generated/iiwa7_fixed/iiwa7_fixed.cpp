@@ -1611,953 +1611,6 @@ void inertia_derivatives(const double* q, double* H, double* dH, const Parameter
   dH[342] = 0.0;
 }
 
-// H(q) and b = C(q, qd) qd from one program (shared subexpressions).
-// Operations: 588 mul, 482 add, 0 div, 12 calls
-void inertia_and_bias(const double* q, const double* qd, double* H, double* b, const Parameters& /*p*/) {
-  const double c_q2 = std::cos(q[1]);
-  const double s_q2 = std::sin(q[1]);
-  const double c_q3 = std::cos(q[2]);
-  const double s_q3 = std::sin(q[2]);
-  const double c_q4 = std::cos(q[3]);
-  const double s_q4 = std::sin(q[3]);
-  const double c_q5 = std::cos(q[4]);
-  const double s_q5 = std::sin(q[4]);
-  const double c_q6 = std::cos(q[5]);
-  const double s_q6 = std::sin(q[5]);
-  const double c_q7 = std::cos(q[6]);
-  const double s_q7 = std::sin(q[6]);
-  const double t0 = 0.12228 * c_q6;
-  const double t1 = t0 + 0.6465;
-  const double t2 = t1 + 0.266;
-  const double t3 = t2 + 1.19925;
-  const double t4 = t3 + 0.2345;
-  const double t5 = s_q4 * t4;
-  const double t6 = 0.07278 * s_q5;
-  const double t7 = 0.12228 * s_q6;
-  const double t8 = t7 - 0.00035;
-  const double t9 = t8 * c_q5;
-  const double t10 = t6 + t9;
-  const double t11 = t10 * c_q4;
-  const double t12 = t5 - t11;
-  const double t13 = t12 * c_q3;
-  const double t14 = 0.07278 * c_q5;
-  const double t15 = t8 * s_q5;
-  const double t16 = t14 - t15;
-  const double t17 = t16 + 0.119;
-  const double t18 = t17 - 0.105;
-  const double t19 = s_q3 * t18;
-  const double t20 = t13 - t19;
-  const double t21 = t20 + 0.001905;
-  const double t22 = s_q2 * t21;
-  const double t23 = c_q4 * t4;
-  const double t24 = t10 * s_q4;
-  const double t25 = t23 + t24;
-  const double t26 = t25 + 2.155;
-  const double t27 = t26 + 0.455;
-  const double t28 = t27 + 2.76075;
-  const double t29 = t28 + 0.37465;
-  const double t30 = c_q2 * t29;
-  const double t31 = t22 + t30;
-  const double t32 = 0.405 * t31;
-  const double t33 = 0.2025 * t31;
-  const double t34 = 2.0 * t33;
-  const double t35 = 0.2155 * t7;
-  const double t36 = 1e-05 * c_q7;
-  const double t37 = 1e-05 * s_q7;
-  const double t38 = t36 - t37;
-  const double t39 = t38 - 2e-05;
-  const double t40 = c_q6 * t39;
-  const double t41 = 0.005700288 * s_q6;
-  const double t42 = t40 + t41;
-  const double t43 = c_q6 * t42;
-  const double t44 = t39 * s_q6;
-  const double t45 = 0.00148 * s_q7;
-  const double t46 = t36 - t45;
-  const double t47 = t46 * s_q7;
-  const double t48 = 0.00148 * c_q7;
-  const double t49 = t48 - t37;
-  const double t50 = c_q7 * t49;
-  const double t51 = t47 - t50 - 0.0117612;
-  const double t52 = t51 - 0.004900936;
-  const double t53 = c_q6 * t52;
-  const double t54 = t44 - t53;
-  const double t55 = s_q6 * t54;
-  const double t56 = t35 - t43 + t55;
-  const double t57 = t56 + 7.34e-05;
-  const double t58 = t57 * c_q5;
-  const double t59 = t49 * s_q7;
-  const double t60 = c_q7 * t46;
-  const double t61 = t59 + t60;
-  const double t62 = t61 - 1e-05;
-  const double t63 = s_q6 * t62;
-  const double t64 = t36 + t37;
-  const double t65 = t64 + 1.9568e-05;
-  const double t66 = c_q6 * t65;
-  const double t67 = t63 - t66 + 0.00015516;
-  const double t68 = t67 - 0.005886;
-  const double t69 = s_q5 * t68;
-  const double t70 = t58 - t69;
-  const double t71 = 0.1845 * t10;
-  const double t72 = t70 + t71;
-  const double t73 = t72 - 0.0001;
-  const double t74 = c_q4 * t73;
-  const double t75 = 0.1845 * t2;
-  const double t76 = 2.0 * t75;
-  const double t77 = 0.369 * t2;
-  const double t78 = 0.005700288 * c_q6;
-  const double t79 = t44 - t78;
-  const double t80 = c_q6 * t79;
-  const double t81 = 0.431 * t0;
-  const double t82 = s_q6 * t52;
-  const double t83 = t40 + t82;
-  const double t84 = t83 * s_q6;
-  const double t85 = 0.2155 * t0;
-  const double t86 = 2.0 * t85;
-  const double t87 = t80 + t81 + t84 - t86;
-  const double t88 = t87 - 0.006033535;
-  const double t89 = t76 - t77 - t88;
-  const double t90 = t89 + 0.020446;
-  const double t91 = s_q4 * t90;
-  const double t92 = t74 + t91;
-  const double t93 = c_q4 * t92;
-  const double t94 = 0.2155 * t12;
-  const double t95 = t36 + t45;
-  const double t96 = t95 * s_q7;
-  const double t97 = t48 + t37;
-  const double t98 = c_q7 * t97;
-  const double t99 = t96 + t98 + 0.0117612;
-  const double t100 = t99 + 0.003600648;
-  const double t101 = t100 + t86 + 0.13932075;
-  const double t102 = t101 + 0.028916035;
-  const double t103 = t102 * s_q5;
-  const double t104 = t65 * s_q6;
-  const double t105 = c_q6 * t62;
-  const double t106 = t104 + t105;
-  const double t107 = t106 + 4.265e-05;
-  const double t108 = t107 * c_q5;
-  const double t109 = t103 - t108;
-  const double t110 = s_q5 * t109;
-  const double t111 = c_q6 * t54;
-  const double t112 = t42 * s_q6;
-  const double t113 = t111 + t112 + t86 + 0.13932075;
-  const double t114 = t113 + 0.0317595;
-  const double t115 = t114 * c_q5;
-  const double t116 = s_q5 * t107;
-  const double t117 = t115 - t116;
-  const double t118 = c_q5 * t117;
-  const double t119 = t110 + t76 + t118 + 0.221261625;
-  const double t120 = t119 + 0.0367575;
-  const double t121 = c_q4 * t120;
-  const double t122 = s_q4 * t73;
-  const double t123 = t121 + t122;
-  const double t124 = t123 * s_q4;
-  const double t125 = t93 - t94 - t124;
-  const double t126 = t125 - 0.0002;
-  const double t127 = t126 * c_q3;
-  const double t128 = 0.2155 * t17;
-  const double t129 = 0.1845 * t16;
-  const double t130 = s_q5 * t57;
-  const double t131 = t68 * c_q5;
-  const double t132 = t129 - t130 - t131;
-  const double t133 = t132 + 0.007573;
-  const double t134 = t133 * c_q4;
-  const double t135 = c_q5 * t109;
-  const double t136 = s_q5 * t117;
-  const double t137 = t135 - t136;
-  const double t138 = t137 + 0.0001;
-  const double t139 = t138 * s_q4;
-  const double t140 = t128 + t134 - t139;
-  const double t141 = t140 - 0.01425;
-  const double t142 = s_q3 * t141;
-  const double t143 = t127 + t142;
-  const double t144 = 0.2045 * t20;
-  const double t145 = t143 - t144;
-  const double t146 = t145 - 1.2395e-05;
-  const double t147 = c_q2 * t146;
-  const double t148 = t138 * c_q4;
-  const double t149 = t133 * s_q4;
-  const double t150 = t148 + t149;
-  const double t151 = t150 + 0.0001;
-  const double t152 = c_q3 * t151;
-  const double t153 = s_q5 * t114;
-  const double t154 = t108 + t153;
-  const double t155 = s_q5 * t154;
-  const double t156 = t102 * c_q5;
-  const double t157 = t116 + t156;
-  const double t158 = t157 * c_q5;
-  const double t159 = t76 + t155 + t158 + 0.221261625;
-  const double t160 = t159 + 0.0217115;
-  const double t161 = 0.2155 * t25;
-  const double t162 = 2.0 * t161;
-  const double t163 = t160 + t162 + 0.4644025;
-  const double t164 = t163 + 0.08295;
-  const double t165 = s_q3 * t164;
-  const double t166 = t152 + t165;
-  const double t167 = s_q3 * t166;
-  const double t168 = s_q3 * t151;
-  const double t169 = s_q4 * t92;
-  const double t170 = t123 * c_q4;
-  const double t171 = t169 + t170 + t162 + 0.4644025;
-  const double t172 = t171 + 0.0873;
-  const double t173 = t172 * c_q3;
-  const double t174 = t168 + t173;
-  const double t175 = t174 * c_q3;
-  const double t176 = 0.2045 * t27;
-  const double t177 = 2.0 * t176;
-  const double t178 = t167 + t175 + t177 + 0.564573375;
-  const double t179 = t178 + 0.06380575;
-  const double t180 = s_q2 * t179;
-  const double t181 = t147 + t180;
-  const double t182 = s_q2 * t181;
-  const double t183 = 0.409 * t27;
-  const double t184 = 0.431 * t25;
-  const double t185 = c_q4 * t90;
-  const double t186 = t185 - t122;
-  const double t187 = c_q4 * t186;
-  const double t188 = s_q4 * t120;
-  const double t189 = t74 - t188;
-  const double t190 = t189 * s_q4;
-  const double t191 = t184 - t187 + t190 - t162;
-  const double t192 = t191 - 0.01075;
-  const double t193 = t177 - t183 - t192;
-  const double t194 = t193 + 0.0416019715;
-  const double t195 = c_q2 * t194;
-  const double t196 = s_q2 * t146;
-  const double t197 = t195 + t196;
-  const double t198 = t197 * c_q2;
-  const double t199 = t32 - t34 - t182 - t198;
-  const double t200 = t199 - 0.017484;
-  const double t201 = s_q3 * t174;
-  const double t202 = c_q3 * t166;
-  const double t203 = t201 - t202;
-  const double t204 = t203 + 0.00018001;
-  const double t205 = s_q2 * t204;
-  const double t206 = t141 * c_q3;
-  const double t207 = t126 * s_q3;
-  const double t208 = t12 * s_q3;
-  const double t209 = t18 * c_q3;
-  const double t210 = t208 + t209;
-  const double t211 = 0.2045 * t210;
-  const double t212 = t206 - t207 + t211;
-  const double t213 = t212 - 0.0150353;
-  const double t214 = c_q2 * t213;
-  const double t215 = t205 - t214;
-  const double t216 = c_q2 * t192;
-  const double t217 = t13 - t19;
-  const double t218 = 0.2045 * t217;
-  const double t219 = t218 - t127 - t142;
-  const double t220 = s_q2 * t219;
-  const double t221 = t216 + t220;
-  const double t222 = t23 + t24;
-  const double t223 = s_q3 * t222;
-  const double t224 = 0.2045 * t223;
-  const double t225 = 0.2155 * t222;
-  const double t226 = t160 + t225;
-  const double t227 = s_q3 * t226;
-  const double t228 = c_q3 * t150;
-  const double t229 = t224 + t227 + t228;
-  const double t230 = s_q2 * t229;
-  const double t231 = t134 - t139;
-  const double t232 = c_q2 * t231;
-  const double t233 = t230 + t232;
-  const double t234 = t6 + t9;
-  const double t235 = t234 * c_q3;
-  const double t236 = t16 * c_q4;
-  const double t237 = s_q3 * t236;
-  const double t238 = t235 + t237;
-  const double t239 = 0.2045 * t238;
-  const double t240 = 0.2155 * t236;
-  const double t241 = t240 + t132;
-  const double t242 = s_q3 * t241;
-  const double t243 = 0.1845 * t234;
-  const double t244 = t58 + t243 - t69;
-  const double t245 = t244 * c_q4;
-  const double t246 = s_q4 * t88;
-  const double t247 = 0.2155 * t234;
-  const double t248 = t245 - t246 + t247;
-  const double t249 = t248 * c_q3;
-  const double t250 = t239 + t242 + t249;
-  const double t251 = t250 * s_q2;
-  const double t252 = c_q4 * t88;
-  const double t253 = t244 * s_q4;
-  const double t254 = t252 + t253;
-  const double t255 = c_q2 * t254;
-  const double t256 = t251 - t255;
-  const double t257 = t106 * c_q5;
-  const double t258 = s_q5 * t0;
-  const double t259 = 0.1845 * t258;
-  const double t260 = t100 + t85;
-  const double t261 = s_q5 * t260;
-  const double t262 = t257 - t259 - t261;
-  const double t263 = s_q4 * t262;
-  const double t264 = t63 - t66;
-  const double t265 = c_q4 * t264;
-  const double t266 = t263 - t265;
-  const double t267 = c_q2 * t266;
-  const double t268 = c_q5 * t260;
-  const double t269 = t106 * s_q5;
-  const double t270 = c_q5 * t0;
-  const double t271 = 0.1845 * t270;
-  const double t272 = t268 + t269 + t271;
-  const double t273 = t7 * s_q4;
-  const double t274 = t270 * c_q4;
-  const double t275 = t273 + t274;
-  const double t276 = 0.2155 * t275;
-  const double t277 = t272 + t276;
-  const double t278 = t277 * s_q3;
-  const double t279 = t258 * c_q3;
-  const double t280 = s_q3 * t275;
-  const double t281 = t279 + t280;
-  const double t282 = 0.2045 * t281;
-  const double t283 = c_q4 * t262;
-  const double t284 = s_q4 * t264;
-  const double t285 = 0.2155 * t258;
-  const double t286 = t283 + t284 - t285;
-  const double t287 = c_q3 * t286;
-  const double t288 = t278 + t282 - t287;
-  const double t289 = s_q2 * t288;
-  const double t290 = t267 + t289;
-  const double t291 = 0.001 * c_q6;
-  const double t292 = s_q6 * t38;
-  const double t293 = t291 - t292;
-  const double t294 = t293 * s_q4;
-  const double t295 = c_q6 * t38;
-  const double t296 = 0.001 * s_q6;
-  const double t297 = t295 + t296;
-  const double t298 = t297 * c_q5;
-  const double t299 = s_q5 * t64;
-  const double t300 = t298 - t299;
-  const double t301 = t300 * c_q4;
-  const double t302 = t294 - t301;
-  const double t303 = t302 * c_q3;
-  const double t304 = t297 * s_q5;
-  const double t305 = c_q5 * t64;
-  const double t306 = t304 + t305;
-  const double t307 = t306 * s_q3;
-  const double t308 = t303 + t307;
-  const double t309 = s_q2 * t308;
-  const double t310 = t293 * c_q4;
-  const double t311 = t300 * s_q4;
-  const double t312 = t310 + t311;
-  const double t313 = c_q2 * t312;
-  const double t314 = t309 + t313;
-  const double t315 = s_q3 * t172;
-  const double t316 = t315 - t152;
-  const double t317 = s_q3 * t316;
-  const double t318 = c_q3 * t164;
-  const double t319 = t168 - t318;
-  const double t320 = t319 * c_q3;
-  const double t321 = t317 - t320 + t177 + 0.564573375;
-  const double t322 = t321 + 0.0331049215;
-  const double t323 = s_q3 * t150;
-  const double t324 = t226 * c_q3;
-  const double t325 = t222 * c_q3;
-  const double t326 = 0.2045 * t325;
-  const double t327 = t323 - t324 - t326;
-  const double t328 = c_q3 * t236;
-  const double t329 = s_q3 * t234;
-  const double t330 = t328 - t329;
-  const double t331 = 0.2045 * t330;
-  const double t332 = t241 * c_q3;
-  const double t333 = s_q3 * t248;
-  const double t334 = t331 + t332 - t333;
-  const double t335 = t277 * c_q3;
-  const double t336 = t258 * s_q3;
-  const double t337 = c_q3 * t275;
-  const double t338 = t336 - t337;
-  const double t339 = 0.2045 * t338;
-  const double t340 = s_q3 * t286;
-  const double t341 = t335 - t339 + t340;
-  const double t342 = s_q3 * t302;
-  const double t343 = t306 * c_q3;
-  const double t344 = t342 - t343;
-  const double t345 = qd[0] * s_q2;
-  const double t346 = qd[1] * t345;
-  const double t347 = 0.0416019715 * t346;
-  const double t348 = qd[0] * c_q2;
-  const double t349 = 1.2395e-05 * t348;
-  const double t350 = 0.06380575 * t345;
-  const double t351 = 0.00018001 * qd[1];
-  const double t352 = t349 - t350 + t351;
-  const double t353 = qd[1] * t352;
-  const double t354 = t348 * qd[1];
-  const double t355 = 1.2395e-05 * t354;
-  const double t356 = t348 + qd[2];
-  const double t357 = 0.01425 * t356;
-  const double t358 = s_q3 * t345;
-  const double t359 = qd[1] * c_q3;
-  const double t360 = t358 + t359;
-  const double t361 = 0.08295 * t360;
-  const double t362 = t345 * c_q3;
-  const double t363 = qd[1] * s_q3;
-  const double t364 = t362 - t363;
-  const double t365 = 0.0001 * t364;
-  const double t366 = t357 - t361 - t365;
-  const double t367 = t366 * t364;
-  const double t368 = t354 * c_q3;
-  const double t369 = t360 * qd[2];
-  const double t370 = t368 - t369;
-  const double t371 = t370 * c_q4;
-  const double t372 = c_q4 * t356;
-  const double t373 = s_q4 * t364;
-  const double t374 = t372 + t373;
-  const double t375 = t374 * qd[3];
-  const double t376 = s_q4 * t346;
-  const double t377 = t371 - t375 + t376;
-  const double t378 = 0.0367575 * t377;
-  const double t379 = c_q4 * t346;
-  const double t380 = t370 * s_q4;
-  const double t381 = c_q4 * t364;
-  const double t382 = s_q4 * t356;
-  const double t383 = t381 - t382;
-  const double t384 = qd[3] * t383;
-  const double t385 = t379 - t380 - t384;
-  const double t386 = 0.0001 * t385;
-  const double t387 = t364 * t364;
-  const double t388 = t360 * t360;
-  const double t389 = t387 + t388;
-  const double t390 = 431.0 * t389;
-  const double t391 = t345 * t345;
-  const double t392 = qd[1] * qd[1];
-  const double t393 = t391 + t392;
-  const double t394 = 0.2045 * t393;
-  const double t395 = 2000.0 * t394;
-  const double t396 = t390 + t395;
-  const double t397 = 0.0005 * t396 * c_q4;
-  const double t398 = s_q3 * t354;
-  const double t399 = qd[2] * t364;
-  const double t400 = t398 + t399;
-  const double t401 = t364 * t356;
-  const double t402 = t400 - t401;
-  const double t403 = 431.0 * t402;
-  const double t404 = t354 + t354;
-  const double t405 = 0.2045 * t404 * s_q3;
-  const double t406 = t348 * t345;
-  const double t407 = 0.2045 * t406 * c_q3;
-  const double t408 = t405 - t407;
-  const double t409 = 2000.0 * t408;
-  const double t410 = t403 + t409;
-  const double t411 = 0.0005 * s_q4 * t410;
-  const double t412 = t397 + t411;
-  const double t413 = 0.119 * t412;
-  const double t414 = 0.2045 * t404 * c_q3;
-  const double t415 = 0.2045 * s_q3 * t406;
-  const double t416 = t414 + t415;
-  const double t417 = t360 * t356;
-  const double t418 = t370 + t417;
-  const double t419 = 0.2155 * t418;
-  const double t420 = t416 + t419;
-  const double t421 = 0.2345 * t420;
-  const double t422 = qd[4] + t374;
-  const double t423 = c_q5 * t383;
-  const double t424 = t360 - qd[3];
-  const double t425 = s_q5 * t424;
-  const double t426 = t423 - t425;
-  const double t427 = 0.0317595 * t426;
-  const double t428 = s_q5 * t383;
-  const double t429 = t424 * c_q5;
-  const double t430 = t428 + t429;
-  const double t431 = 4.265e-05 * t430;
-  const double t432 = 7.34e-05 * t422;
-  const double t433 = t427 - t431 + t432;
-  const double t434 = t422 * t433;
-  const double t435 = t374 * t383;
-  const double t436 = t400 - t435;
-  const double t437 = 369.0 * t436;
-  const double t438 = 0.0005 * t396 * s_q4;
-  const double t439 = 0.0005 * c_q4 * t410;
-  const double t440 = t438 - t439;
-  const double t441 = 2000.0 * t440;
-  const double t442 = t437 - t441;
-  const double t443 = 0.0005 * t442 * c_q5;
-  const double t444 = t374 * t424;
-  const double t445 = t377 + t444;
-  const double t446 = 369.0 * t445;
-  const double t447 = 2000.0 * t420;
-  const double t448 = t446 + t447;
-  const double t449 = 0.0005 * s_q5 * t448;
-  const double t450 = t443 + t449;
-  const double t451 = 0.266 * t450;
-  const double t452 = t422 * s_q6;
-  const double t453 = c_q6 * t426;
-  const double t454 = t452 + t453;
-  const double t455 = c_q6 * t422;
-  const double t456 = s_q6 * t426;
-  const double t457 = t455 - t456;
-  const double t458 = t454 * t457;
-  const double t459 = t400 * c_q5;
-  const double t460 = qd[4] * t426;
-  const double t461 = s_q5 * t377;
-  const double t462 = t459 + t460 + t461;
-  const double t463 = t458 - t462;
-  const double t464 = 0.00108 * t463;
-  const double t465 = 2000.0 * t450;
-  const double t466 = t422 * t426;
-  const double t467 = t466 - t462;
-  const double t468 = 431.0 * t467;
-  const double t469 = t465 - t468;
-  const double t470 = 0.0005 * t469 * c_q6;
-  const double t471 = t424 * t424;
-  const double t472 = t383 * t383;
-  const double t473 = t471 + t472;
-  const double t474 = 0.1845 * t473;
-  const double t475 = t474 + t412;
-  const double t476 = 2000.0 * t475;
-  const double t477 = t426 * t426;
-  const double t478 = t430 * t430;
-  const double t479 = t477 + t478;
-  const double t480 = 431.0 * t479;
-  const double t481 = t476 + t480;
-  const double t482 = 0.0005 * s_q6 * t481;
-  const double t483 = t470 + t482;
-  const double t484 = 1000.0 * t483;
-  const double t485 = 81.0 * t463;
-  const double t486 = t484 - t485;
-  const double t487 = 0.001 * c_q7 * t486;
-  const double t488 = t430 + qd[5];
-  const double t489 = t457 * t488;
-  const double t490 = t385 * s_q6;
-  const double t491 = t457 * qd[5];
-  const double t492 = t400 * s_q5;
-  const double t493 = t430 * qd[4];
-  const double t494 = t377 * c_q5;
-  const double t495 = t492 + t493 - t494;
-  const double t496 = c_q6 * t495;
-  const double t497 = t490 - t491 + t496;
-  const double t498 = t489 - t497;
-  const double t499 = 81.0 * t498;
-  const double t500 = 0.0005 * t442 * s_q5;
-  const double t501 = 0.0005 * t448 * c_q5;
-  const double t502 = t500 - t501;
-  const double t503 = t430 * t422;
-  const double t504 = t503 - t495;
-  const double t505 = 0.2155 * t504;
-  const double t506 = t502 - t505;
-  const double t507 = 1000.0 * t506;
-  const double t508 = t499 - t507;
-  const double t509 = 0.001 * t508 * s_q7;
-  const double t510 = t487 + t509;
-  const double t511 = 1.2 * t510;
-  const double t512 = qd[6] + t457;
-  const double t513 = c_q7 * t454;
-  const double t514 = s_q7 * t488;
-  const double t515 = t513 - t514;
-  const double t516 = t512 * t515;
-  const double t517 = c_q7 * t462;
-  const double t518 = s_q7 * t497;
-  const double t519 = qd[6] * t515;
-  const double t520 = t517 - t518 + t519;
-  const double t521 = t516 - t520;
-  const double t522 = 0.024 * t521;
-  const double t523 = t511 - t522;
-  const double t524 = t523 * c_q7;
-  const double t525 = 0.001 * t486 * s_q7;
-  const double t526 = 0.001 * c_q7 * t508;
-  const double t527 = t525 - t526;
-  const double t528 = 1.2 * t527;
-  const double t529 = c_q7 * t488;
-  const double t530 = t454 * s_q7;
-  const double t531 = t529 + t530;
-  const double t532 = t512 * t531;
-  const double t533 = qd[6] * t531;
-  const double t534 = t462 * s_q7;
-  const double t535 = c_q7 * t497;
-  const double t536 = t533 + t534 + t535;
-  const double t537 = t532 - t536;
-  const double t538 = 0.024 * t537;
-  const double t539 = t528 - t538;
-  const double t540 = s_q7 * t539;
-  const double t541 = t524 + t540;
-  const double t542 = t495 * s_q6;
-  const double t543 = t454 * qd[5];
-  const double t544 = c_q6 * t385;
-  const double t545 = t542 - t543 - t544;
-  const double t546 = t454 * t488;
-  const double t547 = t545 + t546;
-  const double t548 = 0.00072 * t547;
-  const double t549 = t464 - t541 + t548;
-  const double t550 = 1.8 * t483;
-  const double t551 = t549 - t550;
-  const double t552 = c_q6 * t551;
-  const double t553 = 0.0005 * c_q6 * t481;
-  const double t554 = 0.0005 * t469 * s_q6;
-  const double t555 = t553 - t554;
-  const double t556 = 1.8 * t555;
-  const double t557 = t489 + t497;
-  const double t558 = 0.00072 * t557;
-  const double t559 = t488 * t488;
-  const double t560 = t454 * t454;
-  const double t561 = t559 + t560;
-  const double t562 = 0.00108 * t561;
-  const double t563 = 0.081 * t561;
-  const double t564 = t563 + t555;
-  const double t565 = 1.2 * t564;
-  const double t566 = t531 * t531;
-  const double t567 = t515 * t515;
-  const double t568 = t566 + t567;
-  const double t569 = 0.024 * t568;
-  const double t570 = t565 + t569;
-  const double t571 = t558 - t562 - t570;
-  const double t572 = t556 - t571;
-  const double t573 = t572 * s_q6;
-  const double t574 = t552 + t573;
-  const double t575 = 0.2155 * t574;
-  const double t576 = 1.9568e-05 * t545;
-  const double t577 = 0.004700288 * t457;
-  const double t578 = 1.9568e-05 * t488;
-  const double t579 = 2e-05 * t454;
-  const double t580 = t577 + t578 + t579;
-  const double t581 = t454 * t580;
-  const double t582 = 1e-05 * t545;
-  const double t583 = 0.00148 * t515;
-  const double t584 = 1e-05 * t512;
-  const double t585 = 1e-05 * t531;
-  const double t586 = t583 - t584 - t585;
-  const double t587 = t586 * t512;
-  const double t588 = 1e-05 * t515;
-  const double t589 = 0.001 * t512;
-  const double t590 = t588 - t585 - t589;
-  const double t591 = t590 * t515;
-  const double t592 = 0.024 * t510;
-  const double t593 = 0.00148 * t520;
-  const double t594 = 1e-05 * t536;
-  const double t595 = t582 - t587 - t591 + t592 + t593 + t594;
-  const double t596 = t595 * c_q7;
-  const double t597 = 0.024 * t527;
-  const double t598 = 0.00148 * t531;
-  const double t599 = t588 - t584 - t598;
-  const double t600 = t599 * t512;
-  const double t601 = t590 * t531;
-  const double t602 = 1e-05 * t520;
-  const double t603 = 0.00148 * t536;
-  const double t604 = t582 + t597 + t600 - t601 + t602 + t603;
-  const double t605 = t604 * s_q7;
-  const double t606 = 0.081 * t541;
-  const double t607 = t596 + t605 + t606;
-  const double t608 = 0.003600648 * t462;
-  const double t609 = 2e-05 * t457;
-  const double t610 = 1e-05 * t488;
-  const double t611 = 0.004900936 * t454;
-  const double t612 = t609 + t610 + t611;
-  const double t613 = t612 * t457;
-  const double t614 = 1e-05 * t497;
-  const double t615 = 0.00108 * t483;
-  const double t616 = t576 + t581 + t607 + t608 - t613 - t614 + t615;
-  const double t617 = t575 - t616;
-  const double t618 = 0.00035 * t475;
-  const double t619 = 0.028916035 * t462;
-  const double t620 = 4.265e-05 * t495;
-  const double t621 = 7.34e-05 * t426;
-  const double t622 = 0.006033535 * t422;
-  const double t623 = 0.005886 * t430;
-  const double t624 = t621 + t622 + t623;
-  const double t625 = t624 * t426;
-  const double t626 = 0.005886 * t385;
-  const double t627 = t434 - t451 + t617 + t618 - t619 - t620 - t625 + t626;
-  const double t628 = s_q5 * t627;
-  const double t629 = t430 * t624;
-  const double t630 = 7.34e-05 * t385;
-  const double t631 = 0.0735 * t475;
-  const double t632 = 4.265e-05 * t462;
-  const double t633 = 0.266 * t502;
-  const double t634 = 0.028916035 * t430;
-  const double t635 = 4.265e-05 * t426;
-  const double t636 = 0.005886 * t422;
-  const double t637 = t634 - t635 + t636;
-  const double t638 = t422 * t637;
-  const double t639 = 1.9568e-05 * t457;
-  const double t640 = 1e-05 * t454;
-  const double t641 = 0.003600648 * t488;
-  const double t642 = t639 + t640 + t641;
-  const double t643 = t457 * t642;
-  const double t644 = 0.004900936 * t497;
-  const double t645 = 0.00072 * t555;
-  const double t646 = 0.00108 * t506;
-  const double t647 = t580 * t488;
-  const double t648 = 2e-05 * t545;
-  const double t649 = 1e-05 * t462;
-  const double t650 = t595 * s_q7;
-  const double t651 = t604 * c_q7;
-  const double t652 = c_q7 * t539;
-  const double t653 = t523 * s_q7;
-  const double t654 = t652 - t653;
-  const double t655 = 0.081 * t654;
-  const double t656 = t650 - t651 - t655;
-  const double t657 = t643 - t644 + t645 - t646 - t647 + t648 + t649 + t656;
-  const double t658 = c_q6 * t657;
-  const double t659 = 1.8 * t506;
-  const double t660 = 0.00108 * t498;
-  const double t661 = t457 * t457;
-  const double t662 = t661 + t560;
-  const double t663 = 0.00072 * t662;
-  const double t664 = t660 - t654 - t663;
-  const double t665 = t659 - t664;
-  const double t666 = 0.2155 * t665;
-  const double t667 = 1.9568e-05 * t462;
-  const double t668 = 2e-05 * t497;
-  const double t669 = 0.004700288 * t545;
-  const double t670 = t612 * t488;
-  const double t671 = 0.00072 * t483;
-  const double t672 = 0.001 * t545;
-  const double t673 = t599 * t515;
-  const double t674 = t586 * t531;
-  const double t675 = t672 + t673 + t674 + t602 + t594;
-  const double t676 = t454 * t642;
-  const double t677 = t667 - t668 + t669 + t670 - t671 + t675 - t676;
-  const double t678 = t677 * s_q6;
-  const double t679 = t658 - t666 - t678;
-  const double t680 = 0.0317595 * t495;
-  const double t681 = t629 + t630 + t631 + t632 + t633 - t638 - t679 + t680;
-  const double t682 = c_q5 * t681;
-  const double t683 = 3.5 * t502;
-  const double t684 = t422 * t422;
-  const double t685 = t477 + t684;
-  const double t686 = 0.0735 * t685;
-  const double t687 = t430 * t426;
-  const double t688 = t385 + t687;
-  const double t689 = 0.00035 * t688;
-  const double t690 = 0.266 * t504;
-  const double t691 = t686 + t689 - t665 + t690;
-  const double t692 = t683 - t691;
-  const double t693 = t692 * c_q5;
-  const double t694 = 3.5 * t450;
-  const double t695 = 0.266 * t467;
-  const double t696 = t385 - t687;
-  const double t697 = 0.0735 * t696;
-  const double t698 = t478 + t684;
-  const double t699 = 0.00035 * t698;
-  const double t700 = t695 + t574 + t697 - t699;
-  const double t701 = t694 - t700;
-  const double t702 = s_q5 * t701;
-  const double t703 = t693 - t702;
-  const double t704 = 0.1845 * t703;
-  const double t705 = t628 + t682 + t704;
-  const double t706 = 0.007573 * t424;
-  const double t707 = 0.020446 * t374;
-  const double t708 = 0.0001 * t383;
-  const double t709 = t706 + t707 - t708;
-  const double t710 = t424 * t709;
-  const double t711 = 0.007573 * t374;
-  const double t712 = 0.0217115 * t424;
-  const double t713 = t708 + t711 + t712;
-  const double t714 = t374 * t713;
-  const double t715 = 0.0001 * t400;
-  const double t716 = t378 + t386 - t413 + t421 - t705 - t710 + t714 + t715;
-  const double t717 = s_q4 * t716;
-  const double t718 = 0.020446 * t385;
-  const double t719 = 0.007573 * t400;
-  const double t720 = t713 * t383;
-  const double t721 = 0.119 * t440;
-  const double t722 = 0.0001 * t374;
-  const double t723 = 0.0367575 * t383;
-  const double t724 = 0.0001 * t424;
-  const double t725 = t722 - t723 - t724;
-  const double t726 = t424 * t725;
-  const double t727 = 7.34e-05 * t495;
-  const double t728 = 0.006033535 * t385;
-  const double t729 = t637 * t426;
-  const double t730 = 0.0735 * t450;
-  const double t731 = 0.005886 * t462;
-  const double t732 = t430 * t433;
-  const double t733 = 0.00035 * t502;
-  const double t734 = s_q6 * t657;
-  const double t735 = t677 * c_q6;
-  const double t736 = t734 + t735;
-  const double t737 = t727 + t728 + t729 - t730 - t731 - t732 - t733 - t736;
-  const double t738 = 0.0001 * t377;
-  const double t739 = t718 - t719 + t720 + t721 + t726 + t737 + t738;
-  const double t740 = c_q4 * t739;
-  const double t741 = t717 + t740;
-  const double t742 = 0.01425 * t400;
-  const double t743 = 0.105 * t408;
-  const double t744 = 0.0002 * t370;
-  const double t745 = 0.0001 * t360;
-  const double t746 = 0.0873 * t364;
-  const double t747 = 0.0002 * t356;
-  const double t748 = t745 + t746 - t747;
-  const double t749 = t360 * t748;
-  const double t750 = 0.01075 * t346;
-  const double t751 = t367 - t741 - t742 - t743 - t744 + t749 - t750;
-  const double t752 = 0.00018001 * t345;
-  const double t753 = 0.0150353 * t348;
-  const double t754 = 0.0331049215 * qd[1];
-  const double t755 = t752 + t753 - t754;
-  const double t756 = t755 * t345;
-  const double t757 = t347 + t353 + t355 - t751 - t756;
-  const double t758 = t757 * c_q2;
-  const double t759 = 1.2395e-05 * t346;
-  const double t760 = 0.0416019715 * t348;
-  const double t761 = 0.0150353 * qd[1];
-  const double t762 = 1.2395e-05 * t345;
-  const double t763 = t760 - t761 - t762;
-  const double t764 = qd[1] * t763;
-  const double t765 = 0.06380575 * t354;
-  const double t766 = 0.2345 * t473;
-  const double t767 = 3.5 * t475;
-  const double t768 = t551 * s_q6;
-  const double t769 = c_q6 * t572;
-  const double t770 = t768 - t769;
-  const double t771 = t503 + t495;
-  const double t772 = 0.0735 * t771;
-  const double t773 = 0.266 * t479;
-  const double t774 = t466 + t462;
-  const double t775 = 0.00035 * t774;
-  const double t776 = t770 - t772 - t773 + t775;
-  const double t777 = t767 - t776;
-  const double t778 = t377 - t444;
-  const double t779 = 0.119 * t778;
-  const double t780 = t766 + t777 - t779;
-  const double t781 = 3.5 * t412;
-  const double t782 = t780 + t781;
-  const double t783 = t782 * s_q4;
-  const double t784 = 3.5 * t440;
-  const double t785 = t424 * t383;
-  const double t786 = t385 - t785;
-  const double t787 = 0.119 * t786;
-  const double t788 = 0.2345 * t436;
-  const double t789 = s_q5 * t692;
-  const double t790 = t701 * c_q5;
-  const double t791 = t789 + t790;
-  const double t792 = t787 - t788 - t791;
-  const double t793 = t784 + t792;
-  const double t794 = c_q4 * t793;
-  const double t795 = t783 - t794;
-  const double t796 = 0.2155 * t795;
-  const double t797 = 0.007573 * t385;
-  const double t798 = 0.1845 * t791;
-  const double t799 = c_q5 * t627;
-  const double t800 = s_q5 * t681;
-  const double t801 = t798 - t799 + t800;
-  const double t802 = t374 * t725;
-  const double t803 = 0.2345 * t440;
-  const double t804 = 0.0217115 * t400;
-  const double t805 = t383 * t709;
-  const double t806 = t797 - t801 - t802 + t803 - t738 - t804 - t805;
-  const double t807 = t796 - t806;
-  const double t808 = 0.08295 * t400;
-  const double t809 = 0.0001 * t370;
-  const double t810 = 0.01425 * t346;
-  const double t811 = 0.455 * t408;
-  const double t812 = 0.0002 * t364;
-  const double t813 = 0.01425 * t360;
-  const double t814 = 0.01075 * t356;
-  const double t815 = t812 + t813 - t814;
-  const double t816 = t815 * t364;
-  const double t817 = t356 * t748;
-  const double t818 = t807 + t808 + t809 + t810 + t811 - t816 - t817;
-  const double t819 = t818 * s_q3;
-  const double t820 = 3.5 * t416;
-  const double t821 = 0.455 * t418;
-  const double t822 = 0.2345 * t445;
-  const double t823 = t374 * t374;
-  const double t824 = t472 + t823;
-  const double t825 = 0.119 * t824;
-  const double t826 = t822 - t703 + t825;
-  const double t827 = 3.5 * t420;
-  const double t828 = t826 + t827;
-  const double t829 = t356 * t356;
-  const double t830 = t387 + t829;
-  const double t831 = 0.105 * t830;
-  const double t832 = t821 + t828 - t831;
-  const double t833 = t820 + t832;
-  const double t834 = t833 * c_q3;
-  const double t835 = 3.5 * t408;
-  const double t836 = t360 * t364;
-  const double t837 = t836 - t346;
-  const double t838 = 0.105 * t837;
-  const double t839 = 0.455 * t402;
-  const double t840 = t838 - t839 - t795;
-  const double t841 = t835 - t840;
-  const double t842 = s_q3 * t841;
-  const double t843 = t834 + t842;
-  const double t844 = 0.2045 * t843;
-  const double t845 = c_q4 * t716;
-  const double t846 = s_q4 * t739;
-  const double t847 = 0.2155 * t828;
-  const double t848 = t845 - t846 + t847;
-  const double t849 = 0.105 * t394;
-  const double t850 = t360 * t815;
-  const double t851 = 0.0873 * t370;
-  const double t852 = 0.0002 * t346;
-  const double t853 = t366 * t356;
-  const double t854 = 0.455 * t416;
-  const double t855 = t848 + t849 + t850 + t851 + t852 - t853 + t854 + t715;
-  const double t856 = t855 * c_q3;
-  const double t857 = t819 + t844 + t856;
-  const double t858 = t348 * t755;
-  const double t859 = t759 - t764 + t765 + t857 - t858;
-  const double t860 = s_q2 * t859;
-  const double t861 = t758 - t860;
-  const double t862 = t818 * c_q3;
-  const double t863 = s_q3 * t855;
-  const double t864 = t833 * s_q3;
-  const double t865 = t841 * c_q3;
-  const double t866 = t864 - t865;
-  const double t867 = 0.2045 * t866;
-  const double t868 = t862 - t863 - t867;
-  const double t869 = 0.00018001 * t354;
-  const double t870 = 0.0150353 * t346;
-  const double t871 = t345 * t763;
-  const double t872 = t348 * t352;
-  const double t873 = t868 - t869 + t870 + t871 + t872;
-  H[0] = -t200;
-  H[1] = -t215;
-  H[7] = -t215;
-  H[2] = -t221;
-  H[14] = -t221;
-  H[3] = -t233;
-  H[21] = -t233;
-  H[4] = t256;
-  H[28] = t256;
-  H[5] = t290;
-  H[35] = t290;
-  H[6] = t314;
-  H[42] = t314;
-  H[8] = t322;
-  H[9] = t212;
-  H[15] = t212;
-  H[10] = t327;
-  H[22] = t327;
-  H[11] = t334;
-  H[29] = t334;
-  H[12] = t341;
-  H[36] = t341;
-  H[13] = -t344;
-  H[43] = -t344;
-  H[16] = -t192;
-  H[17] = -t231;
-  H[23] = -t231;
-  H[18] = -t254;
-  H[30] = -t254;
-  H[19] = t266;
-  H[37] = t266;
-  H[20] = t312;
-  H[44] = t312;
-  H[24] = t160;
-  H[25] = -t132;
-  H[31] = -t132;
-  H[26] = -t272;
-  H[38] = -t272;
-  H[27] = -t306;
-  H[45] = -t306;
-  H[32] = -t88;
-  H[33] = -t264;
-  H[39] = -t264;
-  H[34] = t293;
-  H[46] = t293;
-  H[40] = t100;
-  H[41] = t64;
-  H[47] = t64;
-  H[48] = 0.001;
-  b[0] = -t861;
-  b[1] = t873;
-  b[2] = t751;
-  b[3] = t806;
-  b[4] = -t737;
-  b[5] = t616;
-  b[6] = t675;
-}
-
 }  // namespace
 
 // gravity: see the header.
@@ -4365,6 +3418,1524 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
   momentum_vector[6] = -t400;
 }
 
+// dynamics: see the header.
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& /*p*/) {
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double c_q3 = std::cos(q[2]);
+  const double s_q3 = std::sin(q[2]);
+  const double c_q4 = std::cos(q[3]);
+  const double s_q4 = std::sin(q[3]);
+  const double c_q5 = std::cos(q[4]);
+  const double s_q5 = std::sin(q[4]);
+  const double c_q6 = std::cos(q[5]);
+  const double s_q6 = std::sin(q[5]);
+  const double c_q7 = std::cos(q[6]);
+  const double s_q7 = std::sin(q[6]);
+  const double t0 = 0.12228 * c_q6;
+  const double t1 = t0 + 0.6465;
+  const double t2 = t1 + 0.266;
+  const double t3 = t2 + 1.19925;
+  const double t4 = t3 + 0.2345;
+  const double t5 = s_q4 * t4;
+  const double t6 = 0.07278 * s_q5;
+  const double t7 = 0.12228 * s_q6;
+  const double t8 = t7 - 0.00035;
+  const double t9 = t8 * c_q5;
+  const double t10 = t6 + t9;
+  const double t11 = t10 * c_q4;
+  const double t12 = t5 - t11;
+  const double t13 = t12 * c_q3;
+  const double t14 = 0.07278 * c_q5;
+  const double t15 = t8 * s_q5;
+  const double t16 = t14 - t15;
+  const double t17 = t16 + 0.119;
+  const double t18 = t17 - 0.105;
+  const double t19 = s_q3 * t18;
+  const double t20 = t13 - t19;
+  const double t21 = t20 + 0.001905;
+  const double t22 = s_q2 * t21;
+  const double t23 = c_q4 * t4;
+  const double t24 = t10 * s_q4;
+  const double t25 = t23 + t24;
+  const double t26 = t25 + 2.155;
+  const double t27 = t26 + 0.455;
+  const double t28 = t27 + 2.76075;
+  const double t29 = t28 + 0.37465;
+  const double t30 = c_q2 * t29;
+  const double t31 = t22 + t30;
+  const double t32 = 0.405 * t31;
+  const double t33 = 0.2025 * t31;
+  const double t34 = 2.0 * t33;
+  const double t35 = 0.2155 * t7;
+  const double t36 = 1e-05 * c_q7;
+  const double t37 = 1e-05 * s_q7;
+  const double t38 = t36 - t37;
+  const double t39 = t38 - 2e-05;
+  const double t40 = c_q6 * t39;
+  const double t41 = 0.005700288 * s_q6;
+  const double t42 = t40 + t41;
+  const double t43 = c_q6 * t42;
+  const double t44 = t39 * s_q6;
+  const double t45 = 0.00148 * s_q7;
+  const double t46 = t36 - t45;
+  const double t47 = t46 * s_q7;
+  const double t48 = 0.00148 * c_q7;
+  const double t49 = t48 - t37;
+  const double t50 = c_q7 * t49;
+  const double t51 = t47 - t50 - 0.0117612;
+  const double t52 = t51 - 0.004900936;
+  const double t53 = c_q6 * t52;
+  const double t54 = t44 - t53;
+  const double t55 = s_q6 * t54;
+  const double t56 = t35 - t43 + t55;
+  const double t57 = t56 + 7.34e-05;
+  const double t58 = t57 * c_q5;
+  const double t59 = t49 * s_q7;
+  const double t60 = c_q7 * t46;
+  const double t61 = t59 + t60;
+  const double t62 = t61 - 1e-05;
+  const double t63 = s_q6 * t62;
+  const double t64 = t36 + t37;
+  const double t65 = t64 + 1.9568e-05;
+  const double t66 = c_q6 * t65;
+  const double t67 = t63 - t66 + 0.00015516;
+  const double t68 = t67 - 0.005886;
+  const double t69 = s_q5 * t68;
+  const double t70 = t58 - t69;
+  const double t71 = 0.1845 * t10;
+  const double t72 = t70 + t71;
+  const double t73 = t72 - 0.0001;
+  const double t74 = c_q4 * t73;
+  const double t75 = 0.1845 * t2;
+  const double t76 = 2.0 * t75;
+  const double t77 = 0.369 * t2;
+  const double t78 = 0.005700288 * c_q6;
+  const double t79 = t44 - t78;
+  const double t80 = c_q6 * t79;
+  const double t81 = 0.431 * t0;
+  const double t82 = s_q6 * t52;
+  const double t83 = t40 + t82;
+  const double t84 = t83 * s_q6;
+  const double t85 = 0.2155 * t0;
+  const double t86 = 2.0 * t85;
+  const double t87 = t80 + t81 + t84 - t86;
+  const double t88 = t87 - 0.006033535;
+  const double t89 = t76 - t77 - t88;
+  const double t90 = t89 + 0.020446;
+  const double t91 = s_q4 * t90;
+  const double t92 = t74 + t91;
+  const double t93 = c_q4 * t92;
+  const double t94 = 0.2155 * t12;
+  const double t95 = t36 + t45;
+  const double t96 = t95 * s_q7;
+  const double t97 = t48 + t37;
+  const double t98 = c_q7 * t97;
+  const double t99 = t96 + t98 + 0.0117612;
+  const double t100 = t99 + 0.003600648;
+  const double t101 = t100 + t86 + 0.13932075;
+  const double t102 = t101 + 0.028916035;
+  const double t103 = t102 * s_q5;
+  const double t104 = t65 * s_q6;
+  const double t105 = c_q6 * t62;
+  const double t106 = t104 + t105;
+  const double t107 = t106 + 4.265e-05;
+  const double t108 = t107 * c_q5;
+  const double t109 = t103 - t108;
+  const double t110 = s_q5 * t109;
+  const double t111 = c_q6 * t54;
+  const double t112 = t42 * s_q6;
+  const double t113 = t111 + t112 + t86 + 0.13932075;
+  const double t114 = t113 + 0.0317595;
+  const double t115 = t114 * c_q5;
+  const double t116 = s_q5 * t107;
+  const double t117 = t115 - t116;
+  const double t118 = c_q5 * t117;
+  const double t119 = t110 + t76 + t118 + 0.221261625;
+  const double t120 = t119 + 0.0367575;
+  const double t121 = c_q4 * t120;
+  const double t122 = s_q4 * t73;
+  const double t123 = t121 + t122;
+  const double t124 = t123 * s_q4;
+  const double t125 = t93 - t94 - t124;
+  const double t126 = t125 - 0.0002;
+  const double t127 = t126 * c_q3;
+  const double t128 = 0.2155 * t17;
+  const double t129 = 0.1845 * t16;
+  const double t130 = s_q5 * t57;
+  const double t131 = t68 * c_q5;
+  const double t132 = t129 - t130 - t131;
+  const double t133 = t132 + 0.007573;
+  const double t134 = t133 * c_q4;
+  const double t135 = c_q5 * t109;
+  const double t136 = s_q5 * t117;
+  const double t137 = t135 - t136;
+  const double t138 = t137 + 0.0001;
+  const double t139 = t138 * s_q4;
+  const double t140 = t128 + t134 - t139;
+  const double t141 = t140 - 0.01425;
+  const double t142 = s_q3 * t141;
+  const double t143 = t127 + t142;
+  const double t144 = 0.2045 * t20;
+  const double t145 = t143 - t144;
+  const double t146 = t145 - 1.2395e-05;
+  const double t147 = c_q2 * t146;
+  const double t148 = t138 * c_q4;
+  const double t149 = t133 * s_q4;
+  const double t150 = t148 + t149;
+  const double t151 = t150 + 0.0001;
+  const double t152 = c_q3 * t151;
+  const double t153 = s_q5 * t114;
+  const double t154 = t108 + t153;
+  const double t155 = s_q5 * t154;
+  const double t156 = t102 * c_q5;
+  const double t157 = t116 + t156;
+  const double t158 = t157 * c_q5;
+  const double t159 = t76 + t155 + t158 + 0.221261625;
+  const double t160 = t159 + 0.0217115;
+  const double t161 = 0.2155 * t25;
+  const double t162 = 2.0 * t161;
+  const double t163 = t160 + t162 + 0.4644025;
+  const double t164 = t163 + 0.08295;
+  const double t165 = s_q3 * t164;
+  const double t166 = t152 + t165;
+  const double t167 = s_q3 * t166;
+  const double t168 = s_q3 * t151;
+  const double t169 = s_q4 * t92;
+  const double t170 = t123 * c_q4;
+  const double t171 = t169 + t170 + t162 + 0.4644025;
+  const double t172 = t171 + 0.0873;
+  const double t173 = t172 * c_q3;
+  const double t174 = t168 + t173;
+  const double t175 = t174 * c_q3;
+  const double t176 = 0.2045 * t27;
+  const double t177 = 2.0 * t176;
+  const double t178 = t167 + t175 + t177 + 0.564573375;
+  const double t179 = t178 + 0.06380575;
+  const double t180 = s_q2 * t179;
+  const double t181 = t147 + t180;
+  const double t182 = s_q2 * t181;
+  const double t183 = 0.409 * t27;
+  const double t184 = 0.431 * t25;
+  const double t185 = c_q4 * t90;
+  const double t186 = t185 - t122;
+  const double t187 = c_q4 * t186;
+  const double t188 = s_q4 * t120;
+  const double t189 = t74 - t188;
+  const double t190 = t189 * s_q4;
+  const double t191 = t184 - t187 + t190 - t162;
+  const double t192 = t191 - 0.01075;
+  const double t193 = t177 - t183 - t192;
+  const double t194 = t193 + 0.0416019715;
+  const double t195 = c_q2 * t194;
+  const double t196 = s_q2 * t146;
+  const double t197 = t195 + t196;
+  const double t198 = t197 * c_q2;
+  const double t199 = t32 - t34 - t182 - t198;
+  const double t200 = t199 - 0.017484;
+  const double t201 = s_q3 * t174;
+  const double t202 = c_q3 * t166;
+  const double t203 = t201 - t202;
+  const double t204 = t203 + 0.00018001;
+  const double t205 = s_q2 * t204;
+  const double t206 = t141 * c_q3;
+  const double t207 = t126 * s_q3;
+  const double t208 = t12 * s_q3;
+  const double t209 = t18 * c_q3;
+  const double t210 = t208 + t209;
+  const double t211 = 0.2045 * t210;
+  const double t212 = t206 - t207 + t211;
+  const double t213 = t212 - 0.0150353;
+  const double t214 = c_q2 * t213;
+  const double t215 = t205 - t214;
+  const double t216 = c_q2 * t192;
+  const double t217 = t13 - t19;
+  const double t218 = 0.2045 * t217;
+  const double t219 = t218 - t127 - t142;
+  const double t220 = s_q2 * t219;
+  const double t221 = t216 + t220;
+  const double t222 = t23 + t24;
+  const double t223 = s_q3 * t222;
+  const double t224 = 0.2045 * t223;
+  const double t225 = 0.2155 * t222;
+  const double t226 = t160 + t225;
+  const double t227 = s_q3 * t226;
+  const double t228 = c_q3 * t150;
+  const double t229 = t224 + t227 + t228;
+  const double t230 = s_q2 * t229;
+  const double t231 = t134 - t139;
+  const double t232 = c_q2 * t231;
+  const double t233 = t230 + t232;
+  const double t234 = t6 + t9;
+  const double t235 = t234 * c_q3;
+  const double t236 = t16 * c_q4;
+  const double t237 = s_q3 * t236;
+  const double t238 = t235 + t237;
+  const double t239 = 0.2045 * t238;
+  const double t240 = 0.2155 * t236;
+  const double t241 = t240 + t132;
+  const double t242 = s_q3 * t241;
+  const double t243 = 0.1845 * t234;
+  const double t244 = t58 + t243 - t69;
+  const double t245 = t244 * c_q4;
+  const double t246 = s_q4 * t88;
+  const double t247 = 0.2155 * t234;
+  const double t248 = t245 - t246 + t247;
+  const double t249 = t248 * c_q3;
+  const double t250 = t239 + t242 + t249;
+  const double t251 = t250 * s_q2;
+  const double t252 = c_q4 * t88;
+  const double t253 = t244 * s_q4;
+  const double t254 = t252 + t253;
+  const double t255 = c_q2 * t254;
+  const double t256 = t251 - t255;
+  const double t257 = t106 * c_q5;
+  const double t258 = s_q5 * t0;
+  const double t259 = 0.1845 * t258;
+  const double t260 = t100 + t85;
+  const double t261 = s_q5 * t260;
+  const double t262 = t257 - t259 - t261;
+  const double t263 = s_q4 * t262;
+  const double t264 = t63 - t66;
+  const double t265 = c_q4 * t264;
+  const double t266 = t263 - t265;
+  const double t267 = c_q2 * t266;
+  const double t268 = c_q5 * t260;
+  const double t269 = t106 * s_q5;
+  const double t270 = c_q5 * t0;
+  const double t271 = 0.1845 * t270;
+  const double t272 = t268 + t269 + t271;
+  const double t273 = t7 * s_q4;
+  const double t274 = t270 * c_q4;
+  const double t275 = t273 + t274;
+  const double t276 = 0.2155 * t275;
+  const double t277 = t272 + t276;
+  const double t278 = t277 * s_q3;
+  const double t279 = t258 * c_q3;
+  const double t280 = s_q3 * t275;
+  const double t281 = t279 + t280;
+  const double t282 = 0.2045 * t281;
+  const double t283 = c_q4 * t262;
+  const double t284 = s_q4 * t264;
+  const double t285 = 0.2155 * t258;
+  const double t286 = t283 + t284 - t285;
+  const double t287 = c_q3 * t286;
+  const double t288 = t278 + t282 - t287;
+  const double t289 = s_q2 * t288;
+  const double t290 = t267 + t289;
+  const double t291 = 0.001 * c_q6;
+  const double t292 = s_q6 * t38;
+  const double t293 = t291 - t292;
+  const double t294 = t293 * s_q4;
+  const double t295 = c_q6 * t38;
+  const double t296 = 0.001 * s_q6;
+  const double t297 = t295 + t296;
+  const double t298 = t297 * c_q5;
+  const double t299 = s_q5 * t64;
+  const double t300 = t298 - t299;
+  const double t301 = t300 * c_q4;
+  const double t302 = t294 - t301;
+  const double t303 = t302 * c_q3;
+  const double t304 = t297 * s_q5;
+  const double t305 = c_q5 * t64;
+  const double t306 = t304 + t305;
+  const double t307 = t306 * s_q3;
+  const double t308 = t303 + t307;
+  const double t309 = s_q2 * t308;
+  const double t310 = t293 * c_q4;
+  const double t311 = t300 * s_q4;
+  const double t312 = t310 + t311;
+  const double t313 = c_q2 * t312;
+  const double t314 = t309 + t313;
+  const double t315 = s_q3 * t172;
+  const double t316 = t315 - t152;
+  const double t317 = s_q3 * t316;
+  const double t318 = c_q3 * t164;
+  const double t319 = t168 - t318;
+  const double t320 = t319 * c_q3;
+  const double t321 = t317 - t320 + t177 + 0.564573375;
+  const double t322 = t321 + 0.0331049215;
+  const double t323 = s_q3 * t150;
+  const double t324 = t226 * c_q3;
+  const double t325 = t222 * c_q3;
+  const double t326 = 0.2045 * t325;
+  const double t327 = t323 - t324 - t326;
+  const double t328 = c_q3 * t236;
+  const double t329 = s_q3 * t234;
+  const double t330 = t328 - t329;
+  const double t331 = 0.2045 * t330;
+  const double t332 = t241 * c_q3;
+  const double t333 = s_q3 * t248;
+  const double t334 = t331 + t332 - t333;
+  const double t335 = t277 * c_q3;
+  const double t336 = t258 * s_q3;
+  const double t337 = c_q3 * t275;
+  const double t338 = t336 - t337;
+  const double t339 = 0.2045 * t338;
+  const double t340 = s_q3 * t286;
+  const double t341 = t335 - t339 + t340;
+  const double t342 = s_q3 * t302;
+  const double t343 = t306 * c_q3;
+  const double t344 = t342 - t343;
+  const double t345 = qd[0] * s_q2;
+  const double t346 = qd[1] * t345;
+  const double t347 = 0.0416019715 * t346;
+  const double t348 = qd[0] * c_q2;
+  const double t349 = 1.2395e-05 * t348;
+  const double t350 = 0.06380575 * t345;
+  const double t351 = 0.00018001 * qd[1];
+  const double t352 = t349 - t350 + t351;
+  const double t353 = qd[1] * t352;
+  const double t354 = t348 * qd[1];
+  const double t355 = 1.2395e-05 * t354;
+  const double t356 = 0.00018001 * t345;
+  const double t357 = 0.0150353 * t348;
+  const double t358 = 0.0331049215 * qd[1];
+  const double t359 = t356 + t357 - t358;
+  const double t360 = t359 * t345;
+  const double t361 = t354 + t354;
+  const double t362 = 0.2045 * t361 * s_q3;
+  const double t363 = 9.81 * s_q2;
+  const double t364 = 2000.0 * t363;
+  const double t365 = t348 * t345;
+  const double t366 = 409.0 * t365;
+  const double t367 = t364 + t366;
+  const double t368 = 0.0005 * t367 * c_q3;
+  const double t369 = t362 - t368;
+  const double t370 = 0.105 * t369;
+  const double t371 = t348 + qd[2];
+  const double t372 = 0.01425 * t371;
+  const double t373 = s_q3 * t345;
+  const double t374 = qd[1] * c_q3;
+  const double t375 = t373 + t374;
+  const double t376 = 0.08295 * t375;
+  const double t377 = t345 * c_q3;
+  const double t378 = qd[1] * s_q3;
+  const double t379 = t377 - t378;
+  const double t380 = 0.0001 * t379;
+  const double t381 = t372 - t376 - t380;
+  const double t382 = t381 * t379;
+  const double t383 = t354 * c_q3;
+  const double t384 = t375 * qd[2];
+  const double t385 = t383 - t384;
+  const double t386 = t385 * c_q4;
+  const double t387 = c_q4 * t371;
+  const double t388 = s_q4 * t379;
+  const double t389 = t387 + t388;
+  const double t390 = t389 * qd[3];
+  const double t391 = s_q4 * t346;
+  const double t392 = t386 - t390 + t391;
+  const double t393 = 0.0367575 * t392;
+  const double t394 = c_q4 * t346;
+  const double t395 = t385 * s_q4;
+  const double t396 = c_q4 * t379;
+  const double t397 = s_q4 * t371;
+  const double t398 = t396 - t397;
+  const double t399 = qd[3] * t398;
+  const double t400 = t394 - t395 - t399;
+  const double t401 = 0.0001 * t400;
+  const double t402 = 0.2045 * t361 * c_q3;
+  const double t403 = 0.0005 * s_q3 * t367;
+  const double t404 = t402 + t403;
+  const double t405 = t375 * t371;
+  const double t406 = t385 + t405;
+  const double t407 = 0.2155 * t406;
+  const double t408 = t404 + t407;
+  const double t409 = 0.2345 * t408;
+  const double t410 = t375 - qd[3];
+  const double t411 = 0.007573 * t410;
+  const double t412 = 0.020446 * t389;
+  const double t413 = 0.0001 * t398;
+  const double t414 = t411 + t412 - t413;
+  const double t415 = t410 * t414;
+  const double t416 = qd[4] + t389;
+  const double t417 = c_q5 * t398;
+  const double t418 = s_q5 * t410;
+  const double t419 = t417 - t418;
+  const double t420 = 0.0317595 * t419;
+  const double t421 = s_q5 * t398;
+  const double t422 = t410 * c_q5;
+  const double t423 = t421 + t422;
+  const double t424 = 4.265e-05 * t423;
+  const double t425 = 7.34e-05 * t416;
+  const double t426 = t420 - t424 + t425;
+  const double t427 = t416 * t426;
+  const double t428 = t410 * t410;
+  const double t429 = t398 * t398;
+  const double t430 = t428 + t429;
+  const double t431 = 0.1845 * t430;
+  const double t432 = s_q3 * t354;
+  const double t433 = qd[2] * t379;
+  const double t434 = t432 + t433;
+  const double t435 = t379 * t371;
+  const double t436 = t434 - t435;
+  const double t437 = 431.0 * t436;
+  const double t438 = 2000.0 * t369;
+  const double t439 = t437 + t438;
+  const double t440 = 0.0005 * t439 * s_q4;
+  const double t441 = t345 * t345;
+  const double t442 = qd[1] * qd[1];
+  const double t443 = t441 + t442;
+  const double t444 = 0.2045 * t443;
+  const double t445 = 9.81 * c_q2;
+  const double t446 = t444 - t445;
+  const double t447 = 2000.0 * t446;
+  const double t448 = t379 * t379;
+  const double t449 = t375 * t375;
+  const double t450 = t448 + t449;
+  const double t451 = 431.0 * t450;
+  const double t452 = t447 + t451;
+  const double t453 = 0.0005 * c_q4 * t452;
+  const double t454 = t440 + t453;
+  const double t455 = t431 + t454;
+  const double t456 = 0.00035 * t455;
+  const double t457 = 0.0005 * t439 * c_q4;
+  const double t458 = 0.0005 * s_q4 * t452;
+  const double t459 = t457 - t458;
+  const double t460 = 2000.0 * t459;
+  const double t461 = t389 * t398;
+  const double t462 = t434 - t461;
+  const double t463 = 369.0 * t462;
+  const double t464 = t460 + t463;
+  const double t465 = 0.0005 * c_q5 * t464;
+  const double t466 = t389 * t410;
+  const double t467 = t392 + t466;
+  const double t468 = 369.0 * t467;
+  const double t469 = 2000.0 * t408;
+  const double t470 = t468 + t469;
+  const double t471 = 0.0005 * s_q5 * t470;
+  const double t472 = t465 + t471;
+  const double t473 = 0.266 * t472;
+  const double t474 = t434 * c_q5;
+  const double t475 = qd[4] * t419;
+  const double t476 = s_q5 * t392;
+  const double t477 = t474 + t475 + t476;
+  const double t478 = 0.028916035 * t477;
+  const double t479 = t434 * s_q5;
+  const double t480 = t423 * qd[4];
+  const double t481 = t392 * c_q5;
+  const double t482 = t479 + t480 - t481;
+  const double t483 = 4.265e-05 * t482;
+  const double t484 = 7.34e-05 * t419;
+  const double t485 = 0.006033535 * t416;
+  const double t486 = 0.005886 * t423;
+  const double t487 = t484 + t485 + t486;
+  const double t488 = t487 * t419;
+  const double t489 = t416 * s_q6;
+  const double t490 = c_q6 * t419;
+  const double t491 = t489 + t490;
+  const double t492 = c_q6 * t416;
+  const double t493 = s_q6 * t419;
+  const double t494 = t492 - t493;
+  const double t495 = t491 * t494;
+  const double t496 = t495 - t477;
+  const double t497 = 81.0 * t496;
+  const double t498 = 2000.0 * t472;
+  const double t499 = t416 * t419;
+  const double t500 = t499 - t477;
+  const double t501 = 431.0 * t500;
+  const double t502 = t498 - t501;
+  const double t503 = 0.0005 * c_q6 * t502;
+  const double t504 = t419 * t419;
+  const double t505 = t423 * t423;
+  const double t506 = t504 + t505;
+  const double t507 = 431.0 * t506;
+  const double t508 = 2000.0 * t455;
+  const double t509 = t507 + t508;
+  const double t510 = 0.0005 * t509 * s_q6;
+  const double t511 = t503 + t510;
+  const double t512 = 1000.0 * t511;
+  const double t513 = t497 - t512;
+  const double t514 = 0.001 * c_q7 * t513;
+  const double t515 = t423 + qd[5];
+  const double t516 = t494 * t515;
+  const double t517 = t400 * s_q6;
+  const double t518 = t494 * qd[5];
+  const double t519 = c_q6 * t482;
+  const double t520 = t517 - t518 + t519;
+  const double t521 = t516 - t520;
+  const double t522 = 81.0 * t521;
+  const double t523 = t423 * t416;
+  const double t524 = t523 - t482;
+  const double t525 = 0.2155 * t524;
+  const double t526 = 0.0005 * s_q5 * t464;
+  const double t527 = 0.0005 * t470 * c_q5;
+  const double t528 = t526 - t527;
+  const double t529 = t525 - t528;
+  const double t530 = 1000.0 * t529;
+  const double t531 = t522 + t530;
+  const double t532 = 0.001 * s_q7 * t531;
+  const double t533 = t514 - t532;
+  const double t534 = 1.2 * t533;
+  const double t535 = qd[6] + t494;
+  const double t536 = c_q7 * t491;
+  const double t537 = s_q7 * t515;
+  const double t538 = t536 - t537;
+  const double t539 = t535 * t538;
+  const double t540 = c_q7 * t477;
+  const double t541 = s_q7 * t520;
+  const double t542 = qd[6] * t538;
+  const double t543 = t540 - t541 + t542;
+  const double t544 = t539 - t543;
+  const double t545 = 0.024 * t544;
+  const double t546 = t534 + t545;
+  const double t547 = t546 * c_q7;
+  const double t548 = 0.001 * c_q7 * t531;
+  const double t549 = 0.001 * s_q7 * t513;
+  const double t550 = t548 + t549;
+  const double t551 = 1.2 * t550;
+  const double t552 = c_q7 * t515;
+  const double t553 = t491 * s_q7;
+  const double t554 = t552 + t553;
+  const double t555 = t535 * t554;
+  const double t556 = qd[6] * t554;
+  const double t557 = t477 * s_q7;
+  const double t558 = c_q7 * t520;
+  const double t559 = t556 + t557 + t558;
+  const double t560 = t555 - t559;
+  const double t561 = 0.024 * t560;
+  const double t562 = t551 + t561;
+  const double t563 = t562 * s_q7;
+  const double t564 = t547 + t563;
+  const double t565 = 0.00108 * t496;
+  const double t566 = t482 * s_q6;
+  const double t567 = t491 * qd[5];
+  const double t568 = c_q6 * t400;
+  const double t569 = t566 - t567 - t568;
+  const double t570 = t491 * t515;
+  const double t571 = t569 + t570;
+  const double t572 = 0.00072 * t571;
+  const double t573 = t564 + t565 + t572;
+  const double t574 = 1.8 * t511;
+  const double t575 = t573 - t574;
+  const double t576 = c_q6 * t575;
+  const double t577 = t516 + t520;
+  const double t578 = 0.00072 * t577;
+  const double t579 = t515 * t515;
+  const double t580 = t491 * t491;
+  const double t581 = t579 + t580;
+  const double t582 = 0.081 * t581;
+  const double t583 = 0.0005 * t502 * s_q6;
+  const double t584 = 0.0005 * c_q6 * t509;
+  const double t585 = t583 - t584;
+  const double t586 = t582 - t585;
+  const double t587 = 1.2 * t586;
+  const double t588 = t554 * t554;
+  const double t589 = t538 * t538;
+  const double t590 = t588 + t589;
+  const double t591 = 0.024 * t590;
+  const double t592 = t587 + t591;
+  const double t593 = 0.00108 * t581;
+  const double t594 = t578 - t592 - t593;
+  const double t595 = 1.8 * t585;
+  const double t596 = t594 + t595;
+  const double t597 = t596 * s_q6;
+  const double t598 = t576 - t597;
+  const double t599 = 0.2155 * t598;
+  const double t600 = 1.9568e-05 * t569;
+  const double t601 = 0.004700288 * t494;
+  const double t602 = 1.9568e-05 * t515;
+  const double t603 = 2e-05 * t491;
+  const double t604 = t601 + t602 + t603;
+  const double t605 = t491 * t604;
+  const double t606 = 1e-05 * t569;
+  const double t607 = 1e-05 * t538;
+  const double t608 = 1e-05 * t535;
+  const double t609 = 0.00148 * t554;
+  const double t610 = t607 - t608 - t609;
+  const double t611 = t610 * t535;
+  const double t612 = 0.024 * t550;
+  const double t613 = 1e-05 * t554;
+  const double t614 = 0.001 * t535;
+  const double t615 = t607 - t613 - t614;
+  const double t616 = t615 * t554;
+  const double t617 = 1e-05 * t543;
+  const double t618 = 0.00148 * t559;
+  const double t619 = t606 + t611 - t612 - t616 + t617 + t618;
+  const double t620 = s_q7 * t619;
+  const double t621 = 0.00148 * t538;
+  const double t622 = t621 - t608 - t613;
+  const double t623 = t622 * t535;
+  const double t624 = t615 * t538;
+  const double t625 = 0.024 * t533;
+  const double t626 = 0.00148 * t543;
+  const double t627 = 1e-05 * t559;
+  const double t628 = t606 - t623 - t624 - t625 + t626 + t627;
+  const double t629 = c_q7 * t628;
+  const double t630 = 0.081 * t564;
+  const double t631 = t620 + t629 - t630;
+  const double t632 = 0.00108 * t511;
+  const double t633 = 0.003600648 * t477;
+  const double t634 = 2e-05 * t494;
+  const double t635 = 1e-05 * t515;
+  const double t636 = 0.004900936 * t491;
+  const double t637 = t634 + t635 + t636;
+  const double t638 = t637 * t494;
+  const double t639 = 1e-05 * t520;
+  const double t640 = t600 + t605 + t631 + t632 + t633 - t638 - t639;
+  const double t641 = t599 - t640;
+  const double t642 = 0.005886 * t400;
+  const double t643 = t427 + t456 - t473 - t478 - t483 - t488 + t641 + t642;
+  const double t644 = s_q5 * t643;
+  const double t645 = 0.0735 * t455;
+  const double t646 = t423 * t487;
+  const double t647 = 7.34e-05 * t400;
+  const double t648 = 1.9568e-05 * t477;
+  const double t649 = 2e-05 * t520;
+  const double t650 = 0.004700288 * t569;
+  const double t651 = t637 * t515;
+  const double t652 = 0.00072 * t511;
+  const double t653 = 0.001 * t569;
+  const double t654 = t610 * t538;
+  const double t655 = t622 * t554;
+  const double t656 = t653 + t654 + t655 + t617 + t627;
+  const double t657 = 1.9568e-05 * t494;
+  const double t658 = 1e-05 * t491;
+  const double t659 = 0.003600648 * t515;
+  const double t660 = t657 + t658 + t659;
+  const double t661 = t491 * t660;
+  const double t662 = t648 - t649 + t650 + t651 - t652 + t656 - t661;
+  const double t663 = t662 * s_q6;
+  const double t664 = t494 * t660;
+  const double t665 = 0.004900936 * t520;
+  const double t666 = 0.00072 * t585;
+  const double t667 = t604 * t515;
+  const double t668 = 2e-05 * t569;
+  const double t669 = 1e-05 * t477;
+  const double t670 = 0.00108 * t529;
+  const double t671 = c_q7 * t619;
+  const double t672 = t546 * s_q7;
+  const double t673 = t562 * c_q7;
+  const double t674 = t672 - t673;
+  const double t675 = 0.081 * t674;
+  const double t676 = t628 * s_q7;
+  const double t677 = t671 + t675 - t676;
+  const double t678 = t664 - t665 - t666 - t667 + t668 + t669 + t670 - t677;
+  const double t679 = c_q6 * t678;
+  const double t680 = 0.00108 * t521;
+  const double t681 = t494 * t494;
+  const double t682 = t681 + t580;
+  const double t683 = 0.00072 * t682;
+  const double t684 = t680 - t683 - t674;
+  const double t685 = 1.8 * t529;
+  const double t686 = t684 + t685;
+  const double t687 = 0.2155 * t686;
+  const double t688 = t663 - t679 - t687;
+  const double t689 = 4.265e-05 * t477;
+  const double t690 = 0.028916035 * t423;
+  const double t691 = 4.265e-05 * t419;
+  const double t692 = 0.005886 * t416;
+  const double t693 = t690 - t691 + t692;
+  const double t694 = t416 * t693;
+  const double t695 = 0.266 * t528;
+  const double t696 = 0.0317595 * t482;
+  const double t697 = t645 + t646 + t647 + t688 + t689 - t694 + t695 + t696;
+  const double t698 = t697 * c_q5;
+  const double t699 = t416 * t416;
+  const double t700 = t504 + t699;
+  const double t701 = 0.0735 * t700;
+  const double t702 = t423 * t419;
+  const double t703 = t400 + t702;
+  const double t704 = 0.00035 * t703;
+  const double t705 = 0.266 * t524;
+  const double t706 = t701 + t686 + t704 + t705;
+  const double t707 = 3.5 * t528;
+  const double t708 = t706 - t707;
+  const double t709 = t708 * c_q5;
+  const double t710 = 0.266 * t500;
+  const double t711 = t400 - t702;
+  const double t712 = 0.0735 * t711;
+  const double t713 = t505 + t699;
+  const double t714 = 0.00035 * t713;
+  const double t715 = t598 + t710 + t712 - t714;
+  const double t716 = 3.5 * t472;
+  const double t717 = t715 - t716;
+  const double t718 = t717 * s_q5;
+  const double t719 = t709 - t718;
+  const double t720 = 0.1845 * t719;
+  const double t721 = t644 + t698 - t720;
+  const double t722 = 0.119 * t454;
+  const double t723 = 0.007573 * t389;
+  const double t724 = 0.0217115 * t410;
+  const double t725 = t413 + t723 + t724;
+  const double t726 = t389 * t725;
+  const double t727 = 0.0001 * t434;
+  const double t728 = t393 + t401 + t409 - t415 - t721 - t722 + t726 + t727;
+  const double t729 = s_q4 * t728;
+  const double t730 = 0.020446 * t400;
+  const double t731 = 0.007573 * t434;
+  const double t732 = t725 * t398;
+  const double t733 = 7.34e-05 * t482;
+  const double t734 = 0.006033535 * t400;
+  const double t735 = t693 * t419;
+  const double t736 = 0.00035 * t528;
+  const double t737 = 0.0735 * t472;
+  const double t738 = 0.005886 * t477;
+  const double t739 = c_q6 * t662;
+  const double t740 = t678 * s_q6;
+  const double t741 = t739 + t740;
+  const double t742 = t423 * t426;
+  const double t743 = t733 + t734 + t735 - t736 - t737 - t738 - t741 - t742;
+  const double t744 = 0.0001 * t389;
+  const double t745 = 0.0367575 * t398;
+  const double t746 = 0.0001 * t410;
+  const double t747 = t744 - t745 - t746;
+  const double t748 = t410 * t747;
+  const double t749 = 0.119 * t459;
+  const double t750 = 0.0001 * t392;
+  const double t751 = t730 - t731 + t732 + t743 + t748 - t749 + t750;
+  const double t752 = c_q4 * t751;
+  const double t753 = t729 + t752;
+  const double t754 = 0.01425 * t434;
+  const double t755 = 0.0002 * t385;
+  const double t756 = 0.0001 * t375;
+  const double t757 = 0.0873 * t379;
+  const double t758 = 0.0002 * t371;
+  const double t759 = t756 + t757 - t758;
+  const double t760 = t375 * t759;
+  const double t761 = 0.01075 * t346;
+  const double t762 = t370 - t382 + t753 + t754 + t755 - t760 + t761;
+  const double t763 = 0.2667 * t363;
+  const double t764 = t347 + t353 + t355 - t360 + t762 - t763;
+  const double t765 = t764 * c_q2;
+  const double t766 = 3.5 * t404;
+  const double t767 = 0.455 * t406;
+  const double t768 = 3.5 * t408;
+  const double t769 = 0.2345 * t467;
+  const double t770 = t389 * t389;
+  const double t771 = t429 + t770;
+  const double t772 = 0.119 * t771;
+  const double t773 = t769 + t772 + t719;
+  const double t774 = t768 + t773;
+  const double t775 = t371 * t371;
+  const double t776 = t448 + t775;
+  const double t777 = 0.105 * t776;
+  const double t778 = t767 + t774 - t777;
+  const double t779 = t766 + t778;
+  const double t780 = t779 * c_q3;
+  const double t781 = 3.5 * t459;
+  const double t782 = t410 * t398;
+  const double t783 = t400 - t782;
+  const double t784 = 0.119 * t783;
+  const double t785 = s_q5 * t708;
+  const double t786 = t717 * c_q5;
+  const double t787 = t785 + t786;
+  const double t788 = 0.2345 * t462;
+  const double t789 = t784 + t787 - t788;
+  const double t790 = t781 - t789;
+  const double t791 = t790 * c_q4;
+  const double t792 = t523 + t482;
+  const double t793 = 0.0735 * t792;
+  const double t794 = 0.266 * t506;
+  const double t795 = t499 + t477;
+  const double t796 = 0.00035 * t795;
+  const double t797 = c_q6 * t596;
+  const double t798 = t575 * s_q6;
+  const double t799 = t797 + t798;
+  const double t800 = t793 + t794 - t796 - t799;
+  const double t801 = 3.5 * t455;
+  const double t802 = t800 + t801;
+  const double t803 = 0.2345 * t430;
+  const double t804 = t392 - t466;
+  const double t805 = 0.119 * t804;
+  const double t806 = t802 + t803 - t805;
+  const double t807 = 3.5 * t454;
+  const double t808 = t806 + t807;
+  const double t809 = t808 * s_q4;
+  const double t810 = t791 + t809;
+  const double t811 = t375 * t379;
+  const double t812 = t811 - t346;
+  const double t813 = 0.105 * t812;
+  const double t814 = 0.455 * t436;
+  const double t815 = t810 - t813 + t814;
+  const double t816 = 3.5 * t369;
+  const double t817 = t815 + t816;
+  const double t818 = s_q3 * t817;
+  const double t819 = t780 + t818;
+  const double t820 = 0.2045 * t819;
+  const double t821 = 0.0002 * t379;
+  const double t822 = 0.01425 * t375;
+  const double t823 = 0.01075 * t371;
+  const double t824 = t821 + t822 - t823;
+  const double t825 = t375 * t824;
+  const double t826 = 0.105 * t446;
+  const double t827 = 0.0873 * t385;
+  const double t828 = 0.0002 * t346;
+  const double t829 = t381 * t371;
+  const double t830 = c_q4 * t728;
+  const double t831 = 0.2155 * t774;
+  const double t832 = s_q4 * t751;
+  const double t833 = t830 + t831 - t832;
+  const double t834 = 0.455 * t404;
+  const double t835 = t825 + t826 + t827 + t828 - t829 + t833 + t834 + t727;
+  const double t836 = t835 * c_q3;
+  const double t837 = 0.08295 * t434;
+  const double t838 = 0.0001 * t385;
+  const double t839 = 0.01425 * t346;
+  const double t840 = 0.455 * t369;
+  const double t841 = t824 * t379;
+  const double t842 = 0.2345 * t459;
+  const double t843 = 0.007573 * t400;
+  const double t844 = t697 * s_q5;
+  const double t845 = 0.1845 * t787;
+  const double t846 = t643 * c_q5;
+  const double t847 = t844 - t845 - t846;
+  const double t848 = t389 * t747;
+  const double t849 = 0.0217115 * t434;
+  const double t850 = t398 * t414;
+  const double t851 = t842 - t843 + t847 + t848 + t750 + t849 + t850;
+  const double t852 = 0.2155 * t810;
+  const double t853 = t851 + t852;
+  const double t854 = t371 * t759;
+  const double t855 = t837 + t838 + t839 + t840 - t841 + t853 - t854;
+  const double t856 = s_q3 * t855;
+  const double t857 = t820 + t836 + t856;
+  const double t858 = 1.2395e-05 * t346;
+  const double t859 = 0.0416019715 * t348;
+  const double t860 = 0.0150353 * qd[1];
+  const double t861 = 1.2395e-05 * t345;
+  const double t862 = t859 - t860 - t861;
+  const double t863 = qd[1] * t862;
+  const double t864 = 0.2667 * t445;
+  const double t865 = 0.06380575 * t354;
+  const double t866 = t348 * t359;
+  const double t867 = t857 + t858 - t863 - t864 + t865 - t866;
+  const double t868 = s_q2 * t867;
+  const double t869 = t765 - t868;
+  const double t870 = t835 * s_q3;
+  const double t871 = t855 * c_q3;
+  const double t872 = t817 * c_q3;
+  const double t873 = s_q3 * t779;
+  const double t874 = t872 - t873;
+  const double t875 = 0.2045 * t874;
+  const double t876 = t870 - t871 - t875;
+  const double t877 = 0.00018001 * t354;
+  const double t878 = 0.0150353 * t346;
+  const double t879 = t345 * t862;
+  const double t880 = 0.001905 * t445;
+  const double t881 = t348 * t352;
+  const double t882 = 0.37465 * t363;
+  const double t883 = t876 + t877 - t878 - t879 - t880 - t881 + t882;
+  H[0] = -t200;
+  H[1] = -t215;
+  H[7] = -t215;
+  H[2] = -t221;
+  H[14] = -t221;
+  H[3] = -t233;
+  H[21] = -t233;
+  H[4] = t256;
+  H[28] = t256;
+  H[5] = t290;
+  H[35] = t290;
+  H[6] = t314;
+  H[42] = t314;
+  H[8] = t322;
+  H[9] = t212;
+  H[15] = t212;
+  H[10] = t327;
+  H[22] = t327;
+  H[11] = t334;
+  H[29] = t334;
+  H[12] = t341;
+  H[36] = t341;
+  H[13] = -t344;
+  H[43] = -t344;
+  H[16] = -t192;
+  H[17] = -t231;
+  H[23] = -t231;
+  H[18] = -t254;
+  H[30] = -t254;
+  H[19] = t266;
+  H[37] = t266;
+  H[20] = t312;
+  H[44] = t312;
+  H[24] = t160;
+  H[25] = -t132;
+  H[31] = -t132;
+  H[26] = -t272;
+  H[38] = -t272;
+  H[27] = -t306;
+  H[45] = -t306;
+  H[32] = -t88;
+  H[33] = -t264;
+  H[39] = -t264;
+  H[34] = t293;
+  H[46] = t293;
+  H[40] = t100;
+  H[41] = t64;
+  H[47] = t64;
+  H[48] = 0.001;
+  h[0] = -t869;
+  h[1] = -t883;
+  h[2] = -t762;
+  h[3] = -t851;
+  h[4] = -t743;
+  h[5] = t640;
+  h[6] = t656;
+}
+
+// nonlinear_effects: see the header.
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& /*p*/) {
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double c_q3 = std::cos(q[2]);
+  const double s_q3 = std::sin(q[2]);
+  const double c_q4 = std::cos(q[3]);
+  const double s_q4 = std::sin(q[3]);
+  const double c_q5 = std::cos(q[4]);
+  const double s_q5 = std::sin(q[4]);
+  const double c_q6 = std::cos(q[5]);
+  const double s_q6 = std::sin(q[5]);
+  const double c_q7 = std::cos(q[6]);
+  const double s_q7 = std::sin(q[6]);
+  const double t0 = qd[0] * s_q2;
+  const double t1 = qd[1] * t0;
+  const double t2 = 0.0416019715 * t1;
+  const double t3 = qd[0] * c_q2;
+  const double t4 = 1.2395e-05 * t3;
+  const double t5 = 0.06380575 * t0;
+  const double t6 = 0.00018001 * qd[1];
+  const double t7 = t4 - t5 + t6;
+  const double t8 = qd[1] * t7;
+  const double t9 = t3 * qd[1];
+  const double t10 = 1.2395e-05 * t9;
+  const double t11 = 0.00018001 * t0;
+  const double t12 = 0.0150353 * t3;
+  const double t13 = 0.0331049215 * qd[1];
+  const double t14 = t11 + t12 - t13;
+  const double t15 = t14 * t0;
+  const double t16 = t9 + t9;
+  const double t17 = 0.2045 * t16 * s_q3;
+  const double t18 = 9.81 * s_q2;
+  const double t19 = 2000.0 * t18;
+  const double t20 = t3 * t0;
+  const double t21 = 409.0 * t20;
+  const double t22 = t19 + t21;
+  const double t23 = 0.0005 * t22 * c_q3;
+  const double t24 = t17 - t23;
+  const double t25 = 0.105 * t24;
+  const double t26 = t3 + qd[2];
+  const double t27 = 0.01425 * t26;
+  const double t28 = s_q3 * t0;
+  const double t29 = qd[1] * c_q3;
+  const double t30 = t28 + t29;
+  const double t31 = 0.08295 * t30;
+  const double t32 = t0 * c_q3;
+  const double t33 = qd[1] * s_q3;
+  const double t34 = t32 - t33;
+  const double t35 = 0.0001 * t34;
+  const double t36 = t27 - t31 - t35;
+  const double t37 = t36 * t34;
+  const double t38 = t9 * c_q3;
+  const double t39 = t30 * qd[2];
+  const double t40 = t38 - t39;
+  const double t41 = t40 * c_q4;
+  const double t42 = c_q4 * t26;
+  const double t43 = s_q4 * t34;
+  const double t44 = t42 + t43;
+  const double t45 = t44 * qd[3];
+  const double t46 = s_q4 * t1;
+  const double t47 = t41 - t45 + t46;
+  const double t48 = 0.0367575 * t47;
+  const double t49 = c_q4 * t1;
+  const double t50 = t40 * s_q4;
+  const double t51 = c_q4 * t34;
+  const double t52 = s_q4 * t26;
+  const double t53 = t51 - t52;
+  const double t54 = qd[3] * t53;
+  const double t55 = t49 - t50 - t54;
+  const double t56 = 0.0001 * t55;
+  const double t57 = 0.2045 * t16 * c_q3;
+  const double t58 = 0.0005 * s_q3 * t22;
+  const double t59 = t57 + t58;
+  const double t60 = t30 * t26;
+  const double t61 = t40 + t60;
+  const double t62 = 0.2155 * t61;
+  const double t63 = t59 + t62;
+  const double t64 = 0.2345 * t63;
+  const double t65 = t30 - qd[3];
+  const double t66 = 0.007573 * t65;
+  const double t67 = 0.020446 * t44;
+  const double t68 = 0.0001 * t53;
+  const double t69 = t66 + t67 - t68;
+  const double t70 = t65 * t69;
+  const double t71 = qd[4] + t44;
+  const double t72 = c_q5 * t53;
+  const double t73 = s_q5 * t65;
+  const double t74 = t72 - t73;
+  const double t75 = 0.0317595 * t74;
+  const double t76 = s_q5 * t53;
+  const double t77 = t65 * c_q5;
+  const double t78 = t76 + t77;
+  const double t79 = 4.265e-05 * t78;
+  const double t80 = 7.34e-05 * t71;
+  const double t81 = t75 - t79 + t80;
+  const double t82 = t71 * t81;
+  const double t83 = t65 * t65;
+  const double t84 = t53 * t53;
+  const double t85 = t83 + t84;
+  const double t86 = 0.1845 * t85;
+  const double t87 = s_q3 * t9;
+  const double t88 = qd[2] * t34;
+  const double t89 = t87 + t88;
+  const double t90 = t34 * t26;
+  const double t91 = t89 - t90;
+  const double t92 = 431.0 * t91;
+  const double t93 = 2000.0 * t24;
+  const double t94 = t92 + t93;
+  const double t95 = 0.0005 * t94 * s_q4;
+  const double t96 = t0 * t0;
+  const double t97 = qd[1] * qd[1];
+  const double t98 = t96 + t97;
+  const double t99 = 0.2045 * t98;
+  const double t100 = 9.81 * c_q2;
+  const double t101 = t99 - t100;
+  const double t102 = 2000.0 * t101;
+  const double t103 = t34 * t34;
+  const double t104 = t30 * t30;
+  const double t105 = t103 + t104;
+  const double t106 = 431.0 * t105;
+  const double t107 = t102 + t106;
+  const double t108 = 0.0005 * c_q4 * t107;
+  const double t109 = t95 + t108;
+  const double t110 = t86 + t109;
+  const double t111 = 0.00035 * t110;
+  const double t112 = 0.0005 * t94 * c_q4;
+  const double t113 = 0.0005 * s_q4 * t107;
+  const double t114 = t112 - t113;
+  const double t115 = 2000.0 * t114;
+  const double t116 = t44 * t53;
+  const double t117 = t89 - t116;
+  const double t118 = 369.0 * t117;
+  const double t119 = t115 + t118;
+  const double t120 = 0.0005 * c_q5 * t119;
+  const double t121 = t44 * t65;
+  const double t122 = t47 + t121;
+  const double t123 = 369.0 * t122;
+  const double t124 = 2000.0 * t63;
+  const double t125 = t123 + t124;
+  const double t126 = 0.0005 * s_q5 * t125;
+  const double t127 = t120 + t126;
+  const double t128 = 0.266 * t127;
+  const double t129 = t89 * c_q5;
+  const double t130 = qd[4] * t74;
+  const double t131 = s_q5 * t47;
+  const double t132 = t129 + t130 + t131;
+  const double t133 = 0.028916035 * t132;
+  const double t134 = t89 * s_q5;
+  const double t135 = t78 * qd[4];
+  const double t136 = t47 * c_q5;
+  const double t137 = t134 + t135 - t136;
+  const double t138 = 4.265e-05 * t137;
+  const double t139 = 7.34e-05 * t74;
+  const double t140 = 0.006033535 * t71;
+  const double t141 = 0.005886 * t78;
+  const double t142 = t139 + t140 + t141;
+  const double t143 = t142 * t74;
+  const double t144 = t71 * s_q6;
+  const double t145 = c_q6 * t74;
+  const double t146 = t144 + t145;
+  const double t147 = c_q6 * t71;
+  const double t148 = s_q6 * t74;
+  const double t149 = t147 - t148;
+  const double t150 = t146 * t149;
+  const double t151 = t150 - t132;
+  const double t152 = 81.0 * t151;
+  const double t153 = 2000.0 * t127;
+  const double t154 = t71 * t74;
+  const double t155 = t154 - t132;
+  const double t156 = 431.0 * t155;
+  const double t157 = t153 - t156;
+  const double t158 = 0.0005 * c_q6 * t157;
+  const double t159 = t74 * t74;
+  const double t160 = t78 * t78;
+  const double t161 = t159 + t160;
+  const double t162 = 431.0 * t161;
+  const double t163 = 2000.0 * t110;
+  const double t164 = t162 + t163;
+  const double t165 = 0.0005 * t164 * s_q6;
+  const double t166 = t158 + t165;
+  const double t167 = 1000.0 * t166;
+  const double t168 = t152 - t167;
+  const double t169 = 0.001 * c_q7 * t168;
+  const double t170 = t78 + qd[5];
+  const double t171 = t149 * t170;
+  const double t172 = t55 * s_q6;
+  const double t173 = t149 * qd[5];
+  const double t174 = c_q6 * t137;
+  const double t175 = t172 - t173 + t174;
+  const double t176 = t171 - t175;
+  const double t177 = 81.0 * t176;
+  const double t178 = t78 * t71;
+  const double t179 = t178 - t137;
+  const double t180 = 0.2155 * t179;
+  const double t181 = 0.0005 * s_q5 * t119;
+  const double t182 = 0.0005 * t125 * c_q5;
+  const double t183 = t181 - t182;
+  const double t184 = t180 - t183;
+  const double t185 = 1000.0 * t184;
+  const double t186 = t177 + t185;
+  const double t187 = 0.001 * s_q7 * t186;
+  const double t188 = t169 - t187;
+  const double t189 = 1.2 * t188;
+  const double t190 = qd[6] + t149;
+  const double t191 = c_q7 * t146;
+  const double t192 = s_q7 * t170;
+  const double t193 = t191 - t192;
+  const double t194 = t190 * t193;
+  const double t195 = c_q7 * t132;
+  const double t196 = s_q7 * t175;
+  const double t197 = qd[6] * t193;
+  const double t198 = t195 - t196 + t197;
+  const double t199 = t194 - t198;
+  const double t200 = 0.024 * t199;
+  const double t201 = t189 + t200;
+  const double t202 = t201 * c_q7;
+  const double t203 = 0.001 * c_q7 * t186;
+  const double t204 = 0.001 * s_q7 * t168;
+  const double t205 = t203 + t204;
+  const double t206 = 1.2 * t205;
+  const double t207 = c_q7 * t170;
+  const double t208 = t146 * s_q7;
+  const double t209 = t207 + t208;
+  const double t210 = t190 * t209;
+  const double t211 = qd[6] * t209;
+  const double t212 = t132 * s_q7;
+  const double t213 = c_q7 * t175;
+  const double t214 = t211 + t212 + t213;
+  const double t215 = t210 - t214;
+  const double t216 = 0.024 * t215;
+  const double t217 = t206 + t216;
+  const double t218 = t217 * s_q7;
+  const double t219 = t202 + t218;
+  const double t220 = 0.00108 * t151;
+  const double t221 = t137 * s_q6;
+  const double t222 = t146 * qd[5];
+  const double t223 = c_q6 * t55;
+  const double t224 = t221 - t222 - t223;
+  const double t225 = t146 * t170;
+  const double t226 = t224 + t225;
+  const double t227 = 0.00072 * t226;
+  const double t228 = t219 + t220 + t227;
+  const double t229 = 1.8 * t166;
+  const double t230 = t228 - t229;
+  const double t231 = c_q6 * t230;
+  const double t232 = t171 + t175;
+  const double t233 = 0.00072 * t232;
+  const double t234 = t170 * t170;
+  const double t235 = t146 * t146;
+  const double t236 = t234 + t235;
+  const double t237 = 0.081 * t236;
+  const double t238 = 0.0005 * t157 * s_q6;
+  const double t239 = 0.0005 * c_q6 * t164;
+  const double t240 = t238 - t239;
+  const double t241 = t237 - t240;
+  const double t242 = 1.2 * t241;
+  const double t243 = t209 * t209;
+  const double t244 = t193 * t193;
+  const double t245 = t243 + t244;
+  const double t246 = 0.024 * t245;
+  const double t247 = t242 + t246;
+  const double t248 = 0.00108 * t236;
+  const double t249 = t233 - t247 - t248;
+  const double t250 = 1.8 * t240;
+  const double t251 = t249 + t250;
+  const double t252 = t251 * s_q6;
+  const double t253 = t231 - t252;
+  const double t254 = 0.2155 * t253;
+  const double t255 = 1.9568e-05 * t224;
+  const double t256 = 0.004700288 * t149;
+  const double t257 = 1.9568e-05 * t170;
+  const double t258 = 2e-05 * t146;
+  const double t259 = t256 + t257 + t258;
+  const double t260 = t146 * t259;
+  const double t261 = 1e-05 * t224;
+  const double t262 = 1e-05 * t193;
+  const double t263 = 1e-05 * t190;
+  const double t264 = 0.00148 * t209;
+  const double t265 = t262 - t263 - t264;
+  const double t266 = t265 * t190;
+  const double t267 = 0.024 * t205;
+  const double t268 = 1e-05 * t209;
+  const double t269 = 0.001 * t190;
+  const double t270 = t262 - t268 - t269;
+  const double t271 = t270 * t209;
+  const double t272 = 1e-05 * t198;
+  const double t273 = 0.00148 * t214;
+  const double t274 = t261 + t266 - t267 - t271 + t272 + t273;
+  const double t275 = s_q7 * t274;
+  const double t276 = 0.00148 * t193;
+  const double t277 = t276 - t263 - t268;
+  const double t278 = t277 * t190;
+  const double t279 = t270 * t193;
+  const double t280 = 0.024 * t188;
+  const double t281 = 0.00148 * t198;
+  const double t282 = 1e-05 * t214;
+  const double t283 = t261 - t278 - t279 - t280 + t281 + t282;
+  const double t284 = c_q7 * t283;
+  const double t285 = 0.081 * t219;
+  const double t286 = t275 + t284 - t285;
+  const double t287 = 0.00108 * t166;
+  const double t288 = 0.003600648 * t132;
+  const double t289 = 2e-05 * t149;
+  const double t290 = 1e-05 * t170;
+  const double t291 = 0.004900936 * t146;
+  const double t292 = t289 + t290 + t291;
+  const double t293 = t292 * t149;
+  const double t294 = 1e-05 * t175;
+  const double t295 = t255 + t260 + t286 + t287 + t288 - t293 - t294;
+  const double t296 = t254 - t295;
+  const double t297 = 0.005886 * t55;
+  const double t298 = t82 + t111 - t128 - t133 - t138 - t143 + t296 + t297;
+  const double t299 = s_q5 * t298;
+  const double t300 = 0.0735 * t110;
+  const double t301 = t78 * t142;
+  const double t302 = 7.34e-05 * t55;
+  const double t303 = 1.9568e-05 * t132;
+  const double t304 = 2e-05 * t175;
+  const double t305 = 0.004700288 * t224;
+  const double t306 = t292 * t170;
+  const double t307 = 0.00072 * t166;
+  const double t308 = 0.001 * t224;
+  const double t309 = t265 * t193;
+  const double t310 = t277 * t209;
+  const double t311 = t308 + t309 + t310 + t272 + t282;
+  const double t312 = 1.9568e-05 * t149;
+  const double t313 = 1e-05 * t146;
+  const double t314 = 0.003600648 * t170;
+  const double t315 = t312 + t313 + t314;
+  const double t316 = t146 * t315;
+  const double t317 = t303 - t304 + t305 + t306 - t307 + t311 - t316;
+  const double t318 = t317 * s_q6;
+  const double t319 = t149 * t315;
+  const double t320 = 0.004900936 * t175;
+  const double t321 = 0.00072 * t240;
+  const double t322 = t259 * t170;
+  const double t323 = 2e-05 * t224;
+  const double t324 = 1e-05 * t132;
+  const double t325 = 0.00108 * t184;
+  const double t326 = c_q7 * t274;
+  const double t327 = t201 * s_q7;
+  const double t328 = t217 * c_q7;
+  const double t329 = t327 - t328;
+  const double t330 = 0.081 * t329;
+  const double t331 = t283 * s_q7;
+  const double t332 = t326 + t330 - t331;
+  const double t333 = t319 - t320 - t321 - t322 + t323 + t324 + t325 - t332;
+  const double t334 = c_q6 * t333;
+  const double t335 = 0.00108 * t176;
+  const double t336 = t149 * t149;
+  const double t337 = t336 + t235;
+  const double t338 = 0.00072 * t337;
+  const double t339 = t335 - t338 - t329;
+  const double t340 = 1.8 * t184;
+  const double t341 = t339 + t340;
+  const double t342 = 0.2155 * t341;
+  const double t343 = t318 - t334 - t342;
+  const double t344 = 4.265e-05 * t132;
+  const double t345 = 0.028916035 * t78;
+  const double t346 = 4.265e-05 * t74;
+  const double t347 = 0.005886 * t71;
+  const double t348 = t345 - t346 + t347;
+  const double t349 = t71 * t348;
+  const double t350 = 0.266 * t183;
+  const double t351 = 0.0317595 * t137;
+  const double t352 = t300 + t301 + t302 + t343 + t344 - t349 + t350 + t351;
+  const double t353 = t352 * c_q5;
+  const double t354 = t71 * t71;
+  const double t355 = t159 + t354;
+  const double t356 = 0.0735 * t355;
+  const double t357 = t78 * t74;
+  const double t358 = t55 + t357;
+  const double t359 = 0.00035 * t358;
+  const double t360 = 0.266 * t179;
+  const double t361 = t356 + t341 + t359 + t360;
+  const double t362 = 3.5 * t183;
+  const double t363 = t361 - t362;
+  const double t364 = t363 * c_q5;
+  const double t365 = 0.266 * t155;
+  const double t366 = t55 - t357;
+  const double t367 = 0.0735 * t366;
+  const double t368 = t160 + t354;
+  const double t369 = 0.00035 * t368;
+  const double t370 = t253 + t365 + t367 - t369;
+  const double t371 = 3.5 * t127;
+  const double t372 = t370 - t371;
+  const double t373 = t372 * s_q5;
+  const double t374 = t364 - t373;
+  const double t375 = 0.1845 * t374;
+  const double t376 = t299 + t353 - t375;
+  const double t377 = 0.119 * t109;
+  const double t378 = 0.007573 * t44;
+  const double t379 = 0.0217115 * t65;
+  const double t380 = t68 + t378 + t379;
+  const double t381 = t44 * t380;
+  const double t382 = 0.0001 * t89;
+  const double t383 = t48 + t56 + t64 - t70 - t376 - t377 + t381 + t382;
+  const double t384 = s_q4 * t383;
+  const double t385 = 0.020446 * t55;
+  const double t386 = 0.007573 * t89;
+  const double t387 = t380 * t53;
+  const double t388 = 7.34e-05 * t137;
+  const double t389 = 0.006033535 * t55;
+  const double t390 = t348 * t74;
+  const double t391 = 0.00035 * t183;
+  const double t392 = 0.0735 * t127;
+  const double t393 = 0.005886 * t132;
+  const double t394 = c_q6 * t317;
+  const double t395 = t333 * s_q6;
+  const double t396 = t394 + t395;
+  const double t397 = t78 * t81;
+  const double t398 = t388 + t389 + t390 - t391 - t392 - t393 - t396 - t397;
+  const double t399 = 0.0001 * t44;
+  const double t400 = 0.0367575 * t53;
+  const double t401 = 0.0001 * t65;
+  const double t402 = t399 - t400 - t401;
+  const double t403 = t65 * t402;
+  const double t404 = 0.119 * t114;
+  const double t405 = 0.0001 * t47;
+  const double t406 = t385 - t386 + t387 + t398 + t403 - t404 + t405;
+  const double t407 = c_q4 * t406;
+  const double t408 = t384 + t407;
+  const double t409 = 0.01425 * t89;
+  const double t410 = 0.0002 * t40;
+  const double t411 = 0.0001 * t30;
+  const double t412 = 0.0873 * t34;
+  const double t413 = 0.0002 * t26;
+  const double t414 = t411 + t412 - t413;
+  const double t415 = t30 * t414;
+  const double t416 = 0.01075 * t1;
+  const double t417 = t25 - t37 + t408 + t409 + t410 - t415 + t416;
+  const double t418 = 0.2667 * t18;
+  const double t419 = t2 + t8 + t10 - t15 + t417 - t418;
+  const double t420 = t419 * c_q2;
+  const double t421 = 3.5 * t59;
+  const double t422 = 0.455 * t61;
+  const double t423 = 3.5 * t63;
+  const double t424 = 0.2345 * t122;
+  const double t425 = t44 * t44;
+  const double t426 = t84 + t425;
+  const double t427 = 0.119 * t426;
+  const double t428 = t424 + t427 + t374;
+  const double t429 = t423 + t428;
+  const double t430 = t26 * t26;
+  const double t431 = t103 + t430;
+  const double t432 = 0.105 * t431;
+  const double t433 = t422 + t429 - t432;
+  const double t434 = t421 + t433;
+  const double t435 = t434 * c_q3;
+  const double t436 = 3.5 * t114;
+  const double t437 = t65 * t53;
+  const double t438 = t55 - t437;
+  const double t439 = 0.119 * t438;
+  const double t440 = s_q5 * t363;
+  const double t441 = t372 * c_q5;
+  const double t442 = t440 + t441;
+  const double t443 = 0.2345 * t117;
+  const double t444 = t439 + t442 - t443;
+  const double t445 = t436 - t444;
+  const double t446 = t445 * c_q4;
+  const double t447 = t178 + t137;
+  const double t448 = 0.0735 * t447;
+  const double t449 = 0.266 * t161;
+  const double t450 = t154 + t132;
+  const double t451 = 0.00035 * t450;
+  const double t452 = c_q6 * t251;
+  const double t453 = t230 * s_q6;
+  const double t454 = t452 + t453;
+  const double t455 = t448 + t449 - t451 - t454;
+  const double t456 = 3.5 * t110;
+  const double t457 = t455 + t456;
+  const double t458 = 0.2345 * t85;
+  const double t459 = t47 - t121;
+  const double t460 = 0.119 * t459;
+  const double t461 = t457 + t458 - t460;
+  const double t462 = 3.5 * t109;
+  const double t463 = t461 + t462;
+  const double t464 = t463 * s_q4;
+  const double t465 = t446 + t464;
+  const double t466 = t30 * t34;
+  const double t467 = t466 - t1;
+  const double t468 = 0.105 * t467;
+  const double t469 = 0.455 * t91;
+  const double t470 = t465 - t468 + t469;
+  const double t471 = 3.5 * t24;
+  const double t472 = t470 + t471;
+  const double t473 = s_q3 * t472;
+  const double t474 = t435 + t473;
+  const double t475 = 0.2045 * t474;
+  const double t476 = 0.0002 * t34;
+  const double t477 = 0.01425 * t30;
+  const double t478 = 0.01075 * t26;
+  const double t479 = t476 + t477 - t478;
+  const double t480 = t30 * t479;
+  const double t481 = 0.105 * t101;
+  const double t482 = 0.0873 * t40;
+  const double t483 = 0.0002 * t1;
+  const double t484 = t36 * t26;
+  const double t485 = c_q4 * t383;
+  const double t486 = 0.2155 * t429;
+  const double t487 = s_q4 * t406;
+  const double t488 = t485 + t486 - t487;
+  const double t489 = 0.455 * t59;
+  const double t490 = t480 + t481 + t482 + t483 - t484 + t488 + t489 + t382;
+  const double t491 = t490 * c_q3;
+  const double t492 = 0.08295 * t89;
+  const double t493 = 0.0001 * t40;
+  const double t494 = 0.01425 * t1;
+  const double t495 = 0.455 * t24;
+  const double t496 = t479 * t34;
+  const double t497 = 0.2345 * t114;
+  const double t498 = 0.007573 * t55;
+  const double t499 = t352 * s_q5;
+  const double t500 = 0.1845 * t442;
+  const double t501 = t298 * c_q5;
+  const double t502 = t499 - t500 - t501;
+  const double t503 = t44 * t402;
+  const double t504 = 0.0217115 * t89;
+  const double t505 = t53 * t69;
+  const double t506 = t497 - t498 + t502 + t503 + t405 + t504 + t505;
+  const double t507 = 0.2155 * t465;
+  const double t508 = t506 + t507;
+  const double t509 = t26 * t414;
+  const double t510 = t492 + t493 + t494 + t495 - t496 + t508 - t509;
+  const double t511 = s_q3 * t510;
+  const double t512 = t475 + t491 + t511;
+  const double t513 = 1.2395e-05 * t1;
+  const double t514 = 0.0416019715 * t3;
+  const double t515 = 0.0150353 * qd[1];
+  const double t516 = 1.2395e-05 * t0;
+  const double t517 = t514 - t515 - t516;
+  const double t518 = qd[1] * t517;
+  const double t519 = 0.2667 * t100;
+  const double t520 = 0.06380575 * t9;
+  const double t521 = t3 * t14;
+  const double t522 = t512 + t513 - t518 - t519 + t520 - t521;
+  const double t523 = s_q2 * t522;
+  const double t524 = t420 - t523;
+  const double t525 = t490 * s_q3;
+  const double t526 = t510 * c_q3;
+  const double t527 = t472 * c_q3;
+  const double t528 = s_q3 * t434;
+  const double t529 = t527 - t528;
+  const double t530 = 0.2045 * t529;
+  const double t531 = t525 - t526 - t530;
+  const double t532 = 0.00018001 * t9;
+  const double t533 = 0.0150353 * t1;
+  const double t534 = t0 * t517;
+  const double t535 = 0.001905 * t100;
+  const double t536 = t3 * t7;
+  const double t537 = 0.37465 * t18;
+  const double t538 = t531 + t532 - t533 - t534 - t535 - t536 + t537;
+  h[0] = -t524;
+  h[1] = -t538;
+  h[2] = -t417;
+  h[3] = -t506;
+  h[4] = -t398;
+  h[5] = t295;
+  h[6] = t311;
+}
+
 // inverse_dynamics: see the header.
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& /*p*/) {
   const double c_q2 = std::cos(q[1]);
@@ -4949,10 +5520,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];
   if (!ldlt_factor<dof>(H)) {
     for (int i = 0; i < dof; ++i) qdd[i] = 0.0;
@@ -5348,10 +5916,7 @@ void link_origins(const double* q, double* origins, const Parameters& /*p*/) {
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5359,10 +5924,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5376,10 +5938,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5387,10 +5946,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5404,10 +5960,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5415,10 +5968,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5432,10 +5982,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5443,10 +5990,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5460,10 +6004,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5471,10 +6012,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5488,10 +6026,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5499,10 +6034,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5516,10 +6048,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5527,10 +6056,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5544,10 +6070,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5555,10 +6078,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5572,10 +6092,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5583,10 +6100,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5600,10 +6114,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5611,10 +6122,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5628,10 +6136,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5639,10 +6144,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5656,10 +6158,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5667,10 +6166,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5684,10 +6180,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5695,10 +6188,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5712,10 +6202,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5723,10 +6210,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5740,10 +6224,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5751,10 +6232,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5768,10 +6246,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5779,10 +6254,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5796,10 +6268,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5807,10 +6276,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5824,10 +6290,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5835,10 +6298,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5852,10 +6312,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5863,10 +6320,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5880,10 +6334,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5891,10 +6342,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5908,10 +6356,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5919,10 +6364,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5936,10 +6378,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5947,10 +6386,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5964,10 +6400,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -5975,10 +6408,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -5992,10 +6422,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6003,10 +6430,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6020,10 +6444,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6031,10 +6452,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6048,10 +6466,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6059,10 +6474,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6076,10 +6488,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6087,10 +6496,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6104,10 +6510,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6115,10 +6518,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6132,10 +6532,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6143,10 +6540,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6160,10 +6554,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6171,10 +6562,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6188,10 +6576,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6199,10 +6584,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6216,10 +6598,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6227,10 +6606,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6244,10 +6620,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6255,10 +6628,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6272,10 +6642,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6283,10 +6650,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6300,10 +6664,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6311,10 +6672,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6328,10 +6686,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6339,10 +6694,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6356,10 +6708,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6367,10 +6716,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6384,10 +6730,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6395,10 +6738,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6412,10 +6752,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6423,10 +6760,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6440,10 +6774,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6451,10 +6782,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6468,10 +6796,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6479,10 +6804,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -6496,10 +6818,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -6507,10 +6826,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 

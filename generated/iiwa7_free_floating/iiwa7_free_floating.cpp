@@ -10528,6 +10528,16 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& /*p*/)
   r[2] = t78;
 }
 
+// dynamics: see the header.
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p) {
+  inertia_and_bias(q, qd, H, h, p);
+}
+
+// nonlinear_effects: see the header.
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p) {
+  bias(q, qd, h, p);
+}
+
 // inverse_dynamics: see the header.
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p) {
   free_floating_inverse_dynamics(q, qd, qdd, tau, p);
@@ -10537,7 +10547,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];
   if (!ldlt_factor<dof>(H)) {
     for (int i = 0; i < dof; ++i) qdd[i] = 0.0;
@@ -10933,7 +10943,7 @@ void link_origins(const double* q, double* origins, const Parameters& /*p*/) {
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -10941,7 +10951,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -10955,7 +10965,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -10963,7 +10973,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -10977,7 +10987,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -10985,7 +10995,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -10999,7 +11009,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11007,7 +11017,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11021,7 +11031,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11029,7 +11039,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11043,7 +11053,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11051,7 +11061,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11065,7 +11075,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11073,7 +11083,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11087,7 +11097,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11095,7 +11105,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11109,7 +11119,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11117,7 +11127,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11131,7 +11141,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11139,7 +11149,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11153,7 +11163,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11161,7 +11171,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11175,7 +11185,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11183,7 +11193,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11197,7 +11207,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11205,7 +11215,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11219,7 +11229,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11227,7 +11237,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11241,7 +11251,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11249,7 +11259,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11263,7 +11273,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11271,7 +11281,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11285,7 +11295,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11293,7 +11303,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11307,7 +11317,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11315,7 +11325,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11329,7 +11339,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11337,7 +11347,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11351,7 +11361,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11359,7 +11369,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11373,7 +11383,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11381,7 +11391,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11395,7 +11405,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11403,7 +11413,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11417,7 +11427,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11425,7 +11435,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11439,7 +11449,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11447,7 +11457,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11461,7 +11471,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11469,7 +11479,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11483,7 +11493,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11491,7 +11501,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11505,7 +11515,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11513,7 +11523,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11527,7 +11537,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11535,7 +11545,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11549,7 +11559,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11557,7 +11567,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11571,7 +11581,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11579,7 +11589,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11593,7 +11603,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11601,7 +11611,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11615,7 +11625,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11623,7 +11633,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11637,7 +11647,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11645,7 +11655,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11659,7 +11669,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11667,7 +11677,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11681,7 +11691,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11689,7 +11699,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11703,7 +11713,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 6, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11711,7 +11721,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 6, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11725,7 +11735,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q7(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11733,7 +11743,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11747,7 +11757,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11755,7 +11765,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11769,7 +11779,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11777,7 +11787,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11791,7 +11801,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11799,7 +11809,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11813,7 +11823,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11821,7 +11831,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -11835,7 +11845,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(6, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -11843,7 +11853,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q7_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(6, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 

@@ -101,6 +101,21 @@ void generalized_jacobian(const double* q, double* J, const Parameters& p = Para
 // Operations: 114 mul, 48 add, 0 div, 12 calls
 void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Parameters{});
 
+// H(q) and h = C(q, qd) qd at one state (tau = H qdd + h).
+//   q [7]: coordinates
+//   qd [7]: rates
+//   H [7 x 7]: H(q), symmetric
+//   h [7]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 1238 mul, 1015 add, 3 div, 14 calls
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
+
+// h = C(q, qd) qd (the inverse dynamics at qdd = 0).
+//   q [7]: coordinates
+//   qd [7]: rates
+//   h [7]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 979 mul, 768 add, 3 div, 14 calls
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p = Parameters{});
+
 // Generalized forces tau = H*(q) qdd + C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [7]: coordinates
 //   qd [7]: rates
@@ -1759,6 +1774,12 @@ inline void generalized_jacobian(const std::array<double, 7>& q, std::array<doub
 }
 inline void base_cm_from_system_cm(const std::array<double, 7>& q, std::array<double, 3>& r, const Parameters& p = Parameters{}) {
   return base_cm_from_system_cm(q.data(), r.data(), p);
+}
+inline void dynamics(const std::array<double, 7>& q, const std::array<double, 7>& qd, std::array<double, 49>& H, std::array<double, 7>& h, const Parameters& p = Parameters{}) {
+  return dynamics(q.data(), qd.data(), H.data(), h.data(), p);
+}
+inline void nonlinear_effects(const std::array<double, 7>& q, const std::array<double, 7>& qd, std::array<double, 7>& h, const Parameters& p = Parameters{}) {
+  return nonlinear_effects(q.data(), qd.data(), h.data(), p);
 }
 inline void inverse_dynamics(const std::array<double, 7>& q, const std::array<double, 7>& qd, const std::array<double, 7>& qdd, std::array<double, 7>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);

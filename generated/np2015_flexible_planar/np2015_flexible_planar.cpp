@@ -1506,16 +1506,31 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p) {
   r[2] = 0.0;
 }
 
-// inverse_dynamics: see the header.
-void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p) {
-  double H[dof * dof];
-  double h[dof];
+// dynamics: see the header.
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p) {
   inertia_and_bias(q, qd, H, h, p);
   double f[dof];
   spring_force(q, f, p);
   for (int i = 0; i < dof; ++i) h[i] += f[i];
   damping_force(qd, f, p);
   for (int i = 0; i < dof; ++i) h[i] += f[i];
+}
+
+// nonlinear_effects: see the header.
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p) {
+  bias(q, qd, h, p);
+  double f[dof];
+  spring_force(q, f, p);
+  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  damping_force(qd, f, p);
+  for (int i = 0; i < dof; ++i) h[i] += f[i];
+}
+
+// inverse_dynamics: see the header.
+void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p) {
+  double H[dof * dof];
+  double h[dof];
+  dynamics(q, qd, H, h, p);
   for (int i = 0; i < dof; ++i) {
     double t = h[i];
     for (int j = 0; j < dof; ++j) t += H[i * dof + j] * qdd[j];
@@ -1527,12 +1542,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  spring_force(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
-  damping_force(qd, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];
   if (!ldlt_factor<dof>(H)) {
     for (int i = 0; i < dof; ++i) qdd[i] = 0.0;

@@ -150,6 +150,21 @@ void generalized_jacobian(const double* q, double* J, const Parameters& p = Para
 // Operations: 20 mul, 17 add, 1 div, 4 calls
 void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Parameters{});
 
+// H(q) and h = C(q, qd) qd (+ g + spring + damping forces) at one state (tau = H qdd + h).
+//   q [4]: coordinates
+//   qd [4]: rates
+//   H [4 x 4]: H(q), symmetric
+//   h [4]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 457 mul, 290 add, 2 div, 4 calls
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
+
+// h = C(q, qd) qd (+ g + spring + damping forces) (the inverse dynamics at qdd = 0).
+//   q [4]: coordinates
+//   qd [4]: rates
+//   h [4]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 457 mul, 290 add, 2 div, 4 calls
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p = Parameters{});
+
 // Generalized forces tau = H(q) qdd + C(q, qd) qd (+ g + spring + damping forces).
 //   q [4]: coordinates
 //   qd [4]: rates
@@ -227,6 +242,12 @@ inline void generalized_jacobian(const std::array<double, 4>& q, std::array<doub
 }
 inline void base_cm_from_system_cm(const std::array<double, 4>& q, std::array<double, 3>& r, const Parameters& p = Parameters{}) {
   return base_cm_from_system_cm(q.data(), r.data(), p);
+}
+inline void dynamics(const std::array<double, 4>& q, const std::array<double, 4>& qd, std::array<double, 16>& H, std::array<double, 4>& h, const Parameters& p = Parameters{}) {
+  return dynamics(q.data(), qd.data(), H.data(), h.data(), p);
+}
+inline void nonlinear_effects(const std::array<double, 4>& q, const std::array<double, 4>& qd, std::array<double, 4>& h, const Parameters& p = Parameters{}) {
+  return nonlinear_effects(q.data(), qd.data(), h.data(), p);
 }
 inline void inverse_dynamics(const std::array<double, 4>& q, const std::array<double, 4>& qd, const std::array<double, 4>& qdd, std::array<double, 4>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);

@@ -111,6 +111,21 @@ double kinetic_energy(const double* q, const double* qd, const Parameters& p = P
 // Operations: 115 mul, 77 add, 1 div, 4 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
+// H(q) and h = C(q, qd) qd (+ g + spring + damping forces) at one state (tau = H qdd + h).
+//   q [5]: coordinates
+//   qd [5]: rates
+//   H [5 x 5]: H(q), symmetric
+//   h [5]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 393 mul, 246 add, 1 div, 4 calls
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
+
+// h = C(q, qd) qd (+ g + spring + damping forces) (the inverse dynamics at qdd = 0).
+//   q [5]: coordinates
+//   qd [5]: rates
+//   h [5]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 324 mul, 201 add, 1 div, 4 calls
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p = Parameters{});
+
 // Generalized forces tau = H(q) qdd + C(q, qd) qd (+ g + spring + damping forces).
 //   q [5]: coordinates
 //   qd [5]: rates
@@ -180,6 +195,12 @@ inline double kinetic_energy(const std::array<double, 5>& q, const std::array<do
 }
 inline void momentum(const std::array<double, 5>& q, const std::array<double, 5>& qd, std::array<double, 5>& momentum_vector, const Parameters& p = Parameters{}) {
   return momentum(q.data(), qd.data(), momentum_vector.data(), p);
+}
+inline void dynamics(const std::array<double, 5>& q, const std::array<double, 5>& qd, std::array<double, 25>& H, std::array<double, 5>& h, const Parameters& p = Parameters{}) {
+  return dynamics(q.data(), qd.data(), H.data(), h.data(), p);
+}
+inline void nonlinear_effects(const std::array<double, 5>& q, const std::array<double, 5>& qd, std::array<double, 5>& h, const Parameters& p = Parameters{}) {
+  return nonlinear_effects(q.data(), qd.data(), h.data(), p);
 }
 inline void inverse_dynamics(const std::array<double, 5>& q, const std::array<double, 5>& qd, const std::array<double, 5>& qdd, std::array<double, 5>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);

@@ -279,212 +279,6 @@ void inertia_derivatives(const double* q, double* H, double* dH, const Parameter
   dH[26] = 0.0;
 }
 
-// H(q) and b = C(q, qd) qd from one program (shared subexpressions).
-// Operations: 124 mul, 92 add, 0 div, 4 calls
-void inertia_and_bias(const double* q, const double* qd, double* H, double* b, const Parameters& p) {
-  const double c_q2 = std::cos(q[1]);
-  const double s_q2 = std::sin(q[1]);
-  const double c_q3 = std::cos(q[2]);
-  const double s_q3 = std::sin(q[2]);
-  const double t0 = s_q3 * c_q2;
-  const double t1 = c_q3 + 2.4;
-  const double t2 = t1 + 1.8;
-  const double t3 = s_q2 * t2;
-  const double t4 = t0 + t3;
-  const double t5 = 0.4 * t4;
-  const double t6 = 2.0 * t5;
-  const double t7 = p.d3 * p.d3;
-  const double t8 = 4.0 * t7;
-  const double t9 = t8 + 0.34;
-  const double t10 = t9 * c_q3;
-  const double t11 = t10 * c_q3;
-  const double t12 = t8 + 0.008;
-  const double t13 = s_q3 * t12;
-  const double t14 = t13 * s_q3;
-  const double t15 = 0.6 * c_q3;
-  const double t16 = 2.0 * t15;
-  const double t17 = t11 + t14 + t16 + 1.44;
-  const double t18 = p.d2 * p.d2;
-  const double t19 = 6.0 * t18;
-  const double t20 = t19 + 0.73;
-  const double t21 = t17 + t20;
-  const double t22 = c_q2 * t21;
-  const double t23 = 0.6 * s_q3;
-  const double t24 = s_q3 * t9;
-  const double t25 = t24 * c_q3;
-  const double t26 = t12 * c_q3;
-  const double t27 = s_q3 * t26;
-  const double t28 = t23 + t25 - t27;
-  const double t29 = s_q2 * t28;
-  const double t30 = t22 - t29;
-  const double t31 = c_q2 * t30;
-  const double t32 = 0.8 * t4;
-  const double t33 = t19 + 0.01;
-  const double t34 = 1.2 * c_q3;
-  const double t35 = t26 * c_q3;
-  const double t36 = t24 * s_q3;
-  const double t37 = t16 - t34 + t35 + t36;
-  const double t38 = t33 + t37;
-  const double t39 = s_q2 * t38;
-  const double t40 = c_q2 * t28;
-  const double t41 = t39 - t40;
-  const double t42 = s_q2 * t41;
-  const double t43 = t6 + t31 - t32 + t42;
-  const double t44 = t43 + 0.04;
-  const double t45 = 4.0 * p.d3;
-  const double t46 = 0.6 * t45;
-  const double t47 = p.d3 - p.ixz3;
-  const double t48 = t47 * c_q3;
-  const double t49 = s_q3 * p.iyz3;
-  const double t50 = t48 + t49;
-  const double t51 = t46 + t50;
-  const double t52 = 1.8 * p.d2;
-  const double t53 = p.ixz2 - t52;
-  const double t54 = t51 - t53;
-  const double t55 = s_q2 * t54;
-  const double t56 = s_q3 * t47;
-  const double t57 = c_q3 * p.iyz3;
-  const double t58 = t56 - t57;
-  const double t59 = p.iyz2 - t58;
-  const double t60 = t59 * c_q2;
-  const double t61 = t55 - t60;
-  const double t62 = s_q2 * t50;
-  const double t63 = c_q2 * t58;
-  const double t64 = t62 + t63;
-  const double t65 = t16 + 1.78;
-  const double t66 = t65 + 0.73;
-  const double t67 = t15 + 0.34;
-  const double t68 = qd[0] * s_q2;
-  const double t69 = qd[1] * t68;
-  const double t70 = t69 + t69;
-  const double t71 = 0.6 * t70;
-  const double t72 = qd[1] + qd[2];
-  const double t73 = t47 * t72;
-  const double t74 = t68 * c_q3;
-  const double t75 = qd[0] * c_q2;
-  const double t76 = t75 * s_q3;
-  const double t77 = t74 + t76;
-  const double t78 = t12 * t77;
-  const double t79 = t73 - t78;
-  const double t80 = t79 * t72;
-  const double t81 = s_q3 * t68;
-  const double t82 = t75 * c_q3;
-  const double t83 = t81 - t82;
-  const double t84 = t83 * p.iyz3;
-  const double t85 = 0.34 * t72;
-  const double t86 = t47 * t77;
-  const double t87 = t84 - t85 + t86;
-  const double t88 = t87 * t77;
-  const double t89 = t69 * c_q3;
-  const double t90 = t75 * qd[1];
-  const double t91 = s_q3 * t90;
-  const double t92 = qd[2] * t77;
-  const double t93 = t89 + t91 + t92;
-  const double t94 = t9 * t93;
-  const double t95 = t75 * t68;
-  const double t96 = 0.6 * s_q3 * t95;
-  const double t97 = t75 * t75;
-  const double t98 = qd[1] * qd[1];
-  const double t99 = t97 + t98;
-  const double t100 = 0.6 * t99 * c_q3;
-  const double t101 = t96 - t100;
-  const double t102 = t101 * t45;
-  const double t103 = t71 + t80 - t88 + t94 - t102;
-  const double t104 = s_q3 * t103;
-  const double t105 = 0.6 * t95 * c_q3;
-  const double t106 = 0.6 * s_q3 * t99;
-  const double t107 = t105 + t106;
-  const double t108 = t107 * t45;
-  const double t109 = t90 * c_q3;
-  const double t110 = t83 * qd[2];
-  const double t111 = s_q3 * t69;
-  const double t112 = t109 - t110 - t111;
-  const double t113 = t112 * t12;
-  const double t114 = t83 * t9;
-  const double t115 = t72 * p.iyz3;
-  const double t116 = t114 - t115;
-  const double t117 = t116 * t72;
-  const double t118 = t87 * t83;
-  const double t119 = t108 - t113 - t117 - t118;
-  const double t120 = t119 * c_q3;
-  const double t121 = t104 - t120;
-  const double t122 = t33 * t90;
-  const double t123 = qd[1] * p.iyz2;
-  const double t124 = t75 * t20;
-  const double t125 = t123 + t124;
-  const double t126 = t125 * qd[1];
-  const double t127 = t75 * p.iyz2;
-  const double t128 = t68 * t53;
-  const double t129 = 0.73 * qd[1];
-  const double t130 = t127 + t128 + t129;
-  const double t131 = t75 * t130;
-  const double t132 = t121 + t122 - t126 + t131;
-  const double t133 = s_q2 * t132;
-  const double t134 = t68 * t130;
-  const double t135 = t69 * t20;
-  const double t136 = t33 * t68;
-  const double t137 = qd[1] * t53;
-  const double t138 = t136 + t137;
-  const double t139 = qd[1] * t138;
-  const double t140 = s_q3 * t119;
-  const double t141 = t83 * t83;
-  const double t142 = t77 * t77;
-  const double t143 = t141 + t142;
-  const double t144 = t143 * t45;
-  const double t145 = t77 * t72;
-  const double t146 = t93 + t145;
-  const double t147 = t144 - t146;
-  const double t148 = 4.0 * t71;
-  const double t149 = t147 - t148;
-  const double t150 = 0.6 * t149;
-  const double t151 = t103 * c_q3;
-  const double t152 = t140 - t150 + t151;
-  const double t153 = t134 + t135 - t139 + t152;
-  const double t154 = t153 * c_q2;
-  const double t155 = t133 - t154;
-  const double t156 = t90 * t53;
-  const double t157 = t125 * t68;
-  const double t158 = t75 * t138;
-  const double t159 = p.iyz2 * t69;
-  const double t160 = t116 * t77;
-  const double t161 = t79 * t83;
-  const double t162 = t47 * t112;
-  const double t163 = t93 * p.iyz3;
-  const double t164 = t160 + t161 - t107 + t162 + t163;
-  const double t165 = 4.0 * t101;
-  const double t166 = t72 * t72;
-  const double t167 = t141 + t166;
-  const double t168 = t93 - t145;
-  const double t169 = t45 * t168;
-  const double t170 = t167 + t169;
-  const double t171 = t165 - t170;
-  const double t172 = s_q3 * t171;
-  const double t173 = t83 * t77;
-  const double t174 = t83 * t72;
-  const double t175 = t112 + t174;
-  const double t176 = t45 * t175;
-  const double t177 = t173 + t176;
-  const double t178 = 4.0 * t107;
-  const double t179 = t177 - t178;
-  const double t180 = t179 * c_q3;
-  const double t181 = t172 - t180;
-  const double t182 = 0.6 * t181;
-  const double t183 = t164 - t182;
-  const double t184 = t156 + t157 - t158 - t159 - t183;
-  H[0] = t44;
-  H[1] = -t61;
-  H[3] = -t61;
-  H[2] = -t64;
-  H[6] = -t64;
-  H[4] = t66;
-  H[5] = t67;
-  H[7] = t67;
-  H[8] = 0.34;
-  b[0] = t155;
-  b[1] = t184;
-  b[2] = -t164;
-}
-
 }  // namespace
 
 // mass_matrix: see the header.
@@ -902,6 +696,351 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
   momentum_vector[2] = t79;
 }
 
+// dynamics: see the header.
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p) {
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double c_q3 = std::cos(q[2]);
+  const double s_q3 = std::sin(q[2]);
+  const double t0 = s_q3 * c_q2;
+  const double t1 = c_q3 + 2.4;
+  const double t2 = t1 + 1.8;
+  const double t3 = s_q2 * t2;
+  const double t4 = t0 + t3;
+  const double t5 = 0.4 * t4;
+  const double t6 = 2.0 * t5;
+  const double t7 = p.d3 * p.d3;
+  const double t8 = 4.0 * t7;
+  const double t9 = t8 + 0.34;
+  const double t10 = t9 * c_q3;
+  const double t11 = t10 * c_q3;
+  const double t12 = t8 + 0.008;
+  const double t13 = s_q3 * t12;
+  const double t14 = t13 * s_q3;
+  const double t15 = 0.6 * c_q3;
+  const double t16 = 2.0 * t15;
+  const double t17 = t11 + t14 + t16 + 1.44;
+  const double t18 = p.d2 * p.d2;
+  const double t19 = 6.0 * t18;
+  const double t20 = t19 + 0.73;
+  const double t21 = t17 + t20;
+  const double t22 = c_q2 * t21;
+  const double t23 = 0.6 * s_q3;
+  const double t24 = s_q3 * t9;
+  const double t25 = t24 * c_q3;
+  const double t26 = t12 * c_q3;
+  const double t27 = s_q3 * t26;
+  const double t28 = t23 + t25 - t27;
+  const double t29 = s_q2 * t28;
+  const double t30 = t22 - t29;
+  const double t31 = c_q2 * t30;
+  const double t32 = 0.8 * t4;
+  const double t33 = t19 + 0.01;
+  const double t34 = 1.2 * c_q3;
+  const double t35 = t26 * c_q3;
+  const double t36 = t24 * s_q3;
+  const double t37 = t16 - t34 + t35 + t36;
+  const double t38 = t33 + t37;
+  const double t39 = s_q2 * t38;
+  const double t40 = c_q2 * t28;
+  const double t41 = t39 - t40;
+  const double t42 = s_q2 * t41;
+  const double t43 = t6 + t31 - t32 + t42;
+  const double t44 = t43 + 0.04;
+  const double t45 = 4.0 * p.d3;
+  const double t46 = 0.6 * t45;
+  const double t47 = p.d3 - p.ixz3;
+  const double t48 = t47 * c_q3;
+  const double t49 = s_q3 * p.iyz3;
+  const double t50 = t48 + t49;
+  const double t51 = t46 + t50;
+  const double t52 = 1.8 * p.d2;
+  const double t53 = p.ixz2 - t52;
+  const double t54 = t51 - t53;
+  const double t55 = s_q2 * t54;
+  const double t56 = s_q3 * t47;
+  const double t57 = c_q3 * p.iyz3;
+  const double t58 = t56 - t57;
+  const double t59 = p.iyz2 - t58;
+  const double t60 = t59 * c_q2;
+  const double t61 = t55 - t60;
+  const double t62 = s_q2 * t50;
+  const double t63 = c_q2 * t58;
+  const double t64 = t62 + t63;
+  const double t65 = t16 + 1.78;
+  const double t66 = t65 + 0.73;
+  const double t67 = t15 + 0.34;
+  const double t68 = qd[0] * s_q2;
+  const double t69 = qd[1] * t68;
+  const double t70 = t69 + t69;
+  const double t71 = 0.6 * t70;
+  const double t72 = qd[1] + qd[2];
+  const double t73 = t47 * t72;
+  const double t74 = t68 * c_q3;
+  const double t75 = qd[0] * c_q2;
+  const double t76 = t75 * s_q3;
+  const double t77 = t74 + t76;
+  const double t78 = t12 * t77;
+  const double t79 = t73 - t78;
+  const double t80 = t79 * t72;
+  const double t81 = s_q3 * t68;
+  const double t82 = t75 * c_q3;
+  const double t83 = t81 - t82;
+  const double t84 = t83 * p.iyz3;
+  const double t85 = 0.34 * t72;
+  const double t86 = t47 * t77;
+  const double t87 = t84 - t85 + t86;
+  const double t88 = t87 * t77;
+  const double t89 = t69 * c_q3;
+  const double t90 = t75 * qd[1];
+  const double t91 = s_q3 * t90;
+  const double t92 = qd[2] * t77;
+  const double t93 = t89 + t91 + t92;
+  const double t94 = t9 * t93;
+  const double t95 = t75 * t68;
+  const double t96 = 0.6 * s_q3 * t95;
+  const double t97 = t75 * t75;
+  const double t98 = qd[1] * qd[1];
+  const double t99 = t97 + t98;
+  const double t100 = 0.6 * t99 * c_q3;
+  const double t101 = t96 - t100;
+  const double t102 = t101 * t45;
+  const double t103 = t71 + t80 - t88 + t94 - t102;
+  const double t104 = s_q3 * t103;
+  const double t105 = 0.6 * t95 * c_q3;
+  const double t106 = 0.6 * s_q3 * t99;
+  const double t107 = t105 + t106;
+  const double t108 = t107 * t45;
+  const double t109 = t90 * c_q3;
+  const double t110 = t83 * qd[2];
+  const double t111 = s_q3 * t69;
+  const double t112 = t109 - t110 - t111;
+  const double t113 = t112 * t12;
+  const double t114 = t83 * t9;
+  const double t115 = t72 * p.iyz3;
+  const double t116 = t114 - t115;
+  const double t117 = t116 * t72;
+  const double t118 = t87 * t83;
+  const double t119 = t108 - t113 - t117 - t118;
+  const double t120 = t119 * c_q3;
+  const double t121 = t104 - t120;
+  const double t122 = t33 * t90;
+  const double t123 = qd[1] * p.iyz2;
+  const double t124 = t75 * t20;
+  const double t125 = t123 + t124;
+  const double t126 = t125 * qd[1];
+  const double t127 = t75 * p.iyz2;
+  const double t128 = t68 * t53;
+  const double t129 = 0.73 * qd[1];
+  const double t130 = t127 + t128 + t129;
+  const double t131 = t75 * t130;
+  const double t132 = t121 + t122 - t126 + t131;
+  const double t133 = s_q2 * t132;
+  const double t134 = t68 * t130;
+  const double t135 = t69 * t20;
+  const double t136 = t33 * t68;
+  const double t137 = qd[1] * t53;
+  const double t138 = t136 + t137;
+  const double t139 = qd[1] * t138;
+  const double t140 = s_q3 * t119;
+  const double t141 = t83 * t83;
+  const double t142 = t77 * t77;
+  const double t143 = t141 + t142;
+  const double t144 = t143 * t45;
+  const double t145 = t77 * t72;
+  const double t146 = t93 + t145;
+  const double t147 = t144 - t146;
+  const double t148 = 4.0 * t71;
+  const double t149 = t147 - t148;
+  const double t150 = 0.6 * t149;
+  const double t151 = t103 * c_q3;
+  const double t152 = t140 - t150 + t151;
+  const double t153 = t134 + t135 - t139 + t152;
+  const double t154 = t153 * c_q2;
+  const double t155 = t133 - t154;
+  const double t156 = t90 * t53;
+  const double t157 = t125 * t68;
+  const double t158 = t75 * t138;
+  const double t159 = p.iyz2 * t69;
+  const double t160 = t116 * t77;
+  const double t161 = t79 * t83;
+  const double t162 = t47 * t112;
+  const double t163 = t93 * p.iyz3;
+  const double t164 = t160 + t161 - t107 + t162 + t163;
+  const double t165 = 4.0 * t101;
+  const double t166 = t72 * t72;
+  const double t167 = t141 + t166;
+  const double t168 = t93 - t145;
+  const double t169 = t45 * t168;
+  const double t170 = t167 + t169;
+  const double t171 = t165 - t170;
+  const double t172 = s_q3 * t171;
+  const double t173 = t83 * t77;
+  const double t174 = t83 * t72;
+  const double t175 = t112 + t174;
+  const double t176 = t45 * t175;
+  const double t177 = t173 + t176;
+  const double t178 = 4.0 * t107;
+  const double t179 = t177 - t178;
+  const double t180 = t179 * c_q3;
+  const double t181 = t172 - t180;
+  const double t182 = 0.6 * t181;
+  const double t183 = t164 - t182;
+  const double t184 = t156 + t157 - t158 - t159 - t183;
+  H[0] = t44;
+  H[1] = -t61;
+  H[3] = -t61;
+  H[2] = -t64;
+  H[6] = -t64;
+  H[4] = t66;
+  H[5] = t67;
+  H[7] = t67;
+  H[8] = 0.34;
+  h[0] = t155;
+  h[1] = t184;
+  h[2] = -t164;
+}
+
+// nonlinear_effects: see the header.
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p) {
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double c_q3 = std::cos(q[2]);
+  const double s_q3 = std::sin(q[2]);
+  const double t0 = qd[0] * s_q2;
+  const double t1 = qd[1] * t0;
+  const double t2 = t1 + t1;
+  const double t3 = 0.6 * t2;
+  const double t4 = p.d3 - p.ixz3;
+  const double t5 = qd[1] + qd[2];
+  const double t6 = t4 * t5;
+  const double t7 = p.d3 * p.d3;
+  const double t8 = 4.0 * t7;
+  const double t9 = t8 + 0.008;
+  const double t10 = t0 * c_q3;
+  const double t11 = qd[0] * c_q2;
+  const double t12 = t11 * s_q3;
+  const double t13 = t10 + t12;
+  const double t14 = t9 * t13;
+  const double t15 = t6 - t14;
+  const double t16 = t15 * t5;
+  const double t17 = s_q3 * t0;
+  const double t18 = t11 * c_q3;
+  const double t19 = t17 - t18;
+  const double t20 = t19 * p.iyz3;
+  const double t21 = 0.34 * t5;
+  const double t22 = t4 * t13;
+  const double t23 = t20 - t21 + t22;
+  const double t24 = t23 * t13;
+  const double t25 = t8 + 0.34;
+  const double t26 = t1 * c_q3;
+  const double t27 = t11 * qd[1];
+  const double t28 = s_q3 * t27;
+  const double t29 = qd[2] * t13;
+  const double t30 = t26 + t28 + t29;
+  const double t31 = t25 * t30;
+  const double t32 = t11 * t0;
+  const double t33 = 0.6 * s_q3 * t32;
+  const double t34 = t11 * t11;
+  const double t35 = qd[1] * qd[1];
+  const double t36 = t34 + t35;
+  const double t37 = 0.6 * t36 * c_q3;
+  const double t38 = t33 - t37;
+  const double t39 = 4.0 * p.d3;
+  const double t40 = t38 * t39;
+  const double t41 = t3 + t16 - t24 + t31 - t40;
+  const double t42 = s_q3 * t41;
+  const double t43 = 0.6 * t32 * c_q3;
+  const double t44 = 0.6 * s_q3 * t36;
+  const double t45 = t43 + t44;
+  const double t46 = t45 * t39;
+  const double t47 = t27 * c_q3;
+  const double t48 = t19 * qd[2];
+  const double t49 = s_q3 * t1;
+  const double t50 = t47 - t48 - t49;
+  const double t51 = t50 * t9;
+  const double t52 = t19 * t25;
+  const double t53 = t5 * p.iyz3;
+  const double t54 = t52 - t53;
+  const double t55 = t54 * t5;
+  const double t56 = t23 * t19;
+  const double t57 = t46 - t51 - t55 - t56;
+  const double t58 = t57 * c_q3;
+  const double t59 = t42 - t58;
+  const double t60 = p.d2 * p.d2;
+  const double t61 = 6.0 * t60;
+  const double t62 = t61 + 0.01;
+  const double t63 = t62 * t27;
+  const double t64 = qd[1] * p.iyz2;
+  const double t65 = t61 + 0.73;
+  const double t66 = t11 * t65;
+  const double t67 = t64 + t66;
+  const double t68 = t67 * qd[1];
+  const double t69 = t11 * p.iyz2;
+  const double t70 = 1.8 * p.d2;
+  const double t71 = p.ixz2 - t70;
+  const double t72 = t0 * t71;
+  const double t73 = 0.73 * qd[1];
+  const double t74 = t69 + t72 + t73;
+  const double t75 = t11 * t74;
+  const double t76 = t59 + t63 - t68 + t75;
+  const double t77 = s_q2 * t76;
+  const double t78 = t0 * t74;
+  const double t79 = t1 * t65;
+  const double t80 = t62 * t0;
+  const double t81 = qd[1] * t71;
+  const double t82 = t80 + t81;
+  const double t83 = qd[1] * t82;
+  const double t84 = s_q3 * t57;
+  const double t85 = t19 * t19;
+  const double t86 = t13 * t13;
+  const double t87 = t85 + t86;
+  const double t88 = t87 * t39;
+  const double t89 = t13 * t5;
+  const double t90 = t30 + t89;
+  const double t91 = t88 - t90;
+  const double t92 = 4.0 * t3;
+  const double t93 = t91 - t92;
+  const double t94 = 0.6 * t93;
+  const double t95 = t41 * c_q3;
+  const double t96 = t84 - t94 + t95;
+  const double t97 = t78 + t79 - t83 + t96;
+  const double t98 = t97 * c_q2;
+  const double t99 = t77 - t98;
+  const double t100 = t27 * t71;
+  const double t101 = t67 * t0;
+  const double t102 = t11 * t82;
+  const double t103 = p.iyz2 * t1;
+  const double t104 = t54 * t13;
+  const double t105 = t15 * t19;
+  const double t106 = t4 * t50;
+  const double t107 = t30 * p.iyz3;
+  const double t108 = t104 + t105 - t45 + t106 + t107;
+  const double t109 = 4.0 * t38;
+  const double t110 = t5 * t5;
+  const double t111 = t85 + t110;
+  const double t112 = t30 - t89;
+  const double t113 = t39 * t112;
+  const double t114 = t111 + t113;
+  const double t115 = t109 - t114;
+  const double t116 = s_q3 * t115;
+  const double t117 = t19 * t13;
+  const double t118 = t19 * t5;
+  const double t119 = t50 + t118;
+  const double t120 = t39 * t119;
+  const double t121 = t117 + t120;
+  const double t122 = 4.0 * t45;
+  const double t123 = t121 - t122;
+  const double t124 = t123 * c_q3;
+  const double t125 = t116 - t124;
+  const double t126 = 0.6 * t125;
+  const double t127 = t108 - t126;
+  const double t128 = t100 + t101 - t102 - t103 - t127;
+  h[0] = t99;
+  h[1] = t128;
+  h[2] = -t108;
+}
+
 // inverse_dynamics: see the header.
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p) {
   const double c_q2 = std::cos(q[1]);
@@ -1061,7 +1200,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];
   if (!ldlt_factor<dof>(H)) {
     for (int i = 0; i < dof; ++i) qdd[i] = 0.0;
@@ -1179,7 +1318,7 @@ void link_origins(const double* q, double* origins, const Parameters& /*p*/) {
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -1187,7 +1326,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -1201,7 +1340,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -1209,7 +1348,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -1223,7 +1362,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -1231,7 +1370,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -1245,7 +1384,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -1253,7 +1392,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -1267,7 +1406,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -1275,7 +1414,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -1289,7 +1428,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -1297,7 +1436,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 

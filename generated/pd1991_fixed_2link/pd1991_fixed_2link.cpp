@@ -155,50 +155,6 @@ void inertia_derivatives(const double* q, double* H, double* dH, const Parameter
   dH[7] = 0.0;
 }
 
-// H(q) and b = C(q, qd) qd from one program (shared subexpressions).
-// Operations: 23 mul, 11 add, 0 div, 2 calls
-void inertia_and_bias(const double* q, const double* qd, double* H, double* b, const Parameters& p) {
-  const double c_q2 = std::cos(q[1]);
-  const double s_q2 = std::sin(q[1]);
-  const double t0 = p.l1 * p.l1;
-  const double t1 = p.m1 * t0;
-  const double t2 = p.I1 + t1;
-  const double t3 = p.l1 + p.r1;
-  const double t4 = t3 * t3;
-  const double t5 = p.m2 * t4;
-  const double t6 = p.l2 * p.l2;
-  const double t7 = p.m2 * t6;
-  const double t8 = p.I2 + t7;
-  const double t9 = p.m2 * p.l2;
-  const double t10 = c_q2 * t9;
-  const double t11 = t3 * t10;
-  const double t12 = 2.0 * t11;
-  const double t13 = t5 + t8 + t12;
-  const double t14 = t2 + t13;
-  const double t15 = t11 + t8;
-  const double t16 = qd[0] + qd[1];
-  const double t17 = t16 * t16;
-  const double t18 = t17 * t9;
-  const double t19 = qd[0] * qd[0];
-  const double t20 = c_q2 * t3 * t19;
-  const double t21 = t20 * p.m2;
-  const double t22 = t18 + t21;
-  const double t23 = s_q2 * t22;
-  const double t24 = s_q2 * t3 * t19;
-  const double t25 = p.m2 * t24;
-  const double t26 = t25 * c_q2;
-  const double t27 = t23 - t26;
-  const double t28 = t27 * t3;
-  const double t29 = t9 * t24;
-  const double t30 = t28 - t29;
-  H[0] = t14;
-  H[1] = t15;
-  H[2] = t15;
-  H[3] = t8;
-  b[0] = -t30;
-  b[1] = t29;
-}
-
 }  // namespace
 
 // mass_matrix: see the header.
@@ -335,6 +291,74 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
   momentum_vector[1] = t21;
 }
 
+// dynamics: see the header.
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p) {
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double t0 = p.l1 * p.l1;
+  const double t1 = p.m1 * t0;
+  const double t2 = p.I1 + t1;
+  const double t3 = p.l1 + p.r1;
+  const double t4 = t3 * t3;
+  const double t5 = p.m2 * t4;
+  const double t6 = p.l2 * p.l2;
+  const double t7 = p.m2 * t6;
+  const double t8 = p.I2 + t7;
+  const double t9 = p.m2 * p.l2;
+  const double t10 = c_q2 * t9;
+  const double t11 = t3 * t10;
+  const double t12 = 2.0 * t11;
+  const double t13 = t5 + t8 + t12;
+  const double t14 = t2 + t13;
+  const double t15 = t11 + t8;
+  const double t16 = qd[0] + qd[1];
+  const double t17 = t16 * t16;
+  const double t18 = t17 * t9;
+  const double t19 = qd[0] * qd[0];
+  const double t20 = c_q2 * t3 * t19;
+  const double t21 = t20 * p.m2;
+  const double t22 = t18 + t21;
+  const double t23 = s_q2 * t22;
+  const double t24 = s_q2 * t3 * t19;
+  const double t25 = p.m2 * t24;
+  const double t26 = t25 * c_q2;
+  const double t27 = t23 - t26;
+  const double t28 = t27 * t3;
+  const double t29 = t9 * t24;
+  const double t30 = t28 - t29;
+  H[0] = t14;
+  H[1] = t15;
+  H[2] = t15;
+  H[3] = t8;
+  h[0] = -t30;
+  h[1] = t29;
+}
+
+// nonlinear_effects: see the header.
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p) {
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double t0 = qd[0] + qd[1];
+  const double t1 = t0 * t0;
+  const double t2 = p.m2 * p.l2;
+  const double t3 = t1 * t2;
+  const double t4 = p.l1 + p.r1;
+  const double t5 = qd[0] * qd[0];
+  const double t6 = c_q2 * t4 * t5;
+  const double t7 = t6 * p.m2;
+  const double t8 = t3 + t7;
+  const double t9 = s_q2 * t8;
+  const double t10 = s_q2 * t4 * t5;
+  const double t11 = p.m2 * t10;
+  const double t12 = t11 * c_q2;
+  const double t13 = t9 - t12;
+  const double t14 = t13 * t4;
+  const double t15 = t2 * t10;
+  const double t16 = t14 - t15;
+  h[0] = -t16;
+  h[1] = t15;
+}
+
 // inverse_dynamics: see the header.
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p) {
   const double c_q2 = std::cos(q[1]);
@@ -381,7 +405,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];
   if (!ldlt_factor<dof>(H)) {
     for (int i = 0; i < dof; ++i) qdd[i] = 0.0;
@@ -463,7 +487,7 @@ void link_origins(const double* q, double* origins, const Parameters& p) {
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -471,7 +495,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -485,7 +509,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -493,7 +517,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 

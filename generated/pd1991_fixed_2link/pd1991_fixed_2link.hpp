@@ -80,6 +80,22 @@ double kinetic_energy(const double* q, const double* qd, const Parameters& p = P
 // Operations: 14 mul, 9 add, 0 div, 1 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
+// H(q) and h = C(q, qd) qd at one state, one program (tau = H qdd + h): composite rigid body
+// algorithm and recursive Newton-Euler at qdd = 0 over the same link transforms.
+//   q [2]: coordinates
+//   qd [2]: rates
+//   H [2 x 2]: H(q), symmetric
+//   h [2]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 23 mul, 11 add, 0 div, 2 calls
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
+
+// h = C(q, qd) qd, the inverse dynamics at qdd = 0: recursive Newton-Euler.
+//   q [2]: coordinates
+//   qd [2]: rates
+//   h [2]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 14 mul, 5 add, 0 div, 2 calls
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p = Parameters{});
+
 // Generalized forces tau = H(q) qdd + C(q, qd) qd, recursive Newton-Euler.
 //   q [2]: coordinates
 //   qd [2]: rates
@@ -207,6 +223,12 @@ inline double kinetic_energy(const std::array<double, 2>& q, const std::array<do
 }
 inline void momentum(const std::array<double, 2>& q, const std::array<double, 2>& qd, std::array<double, 2>& momentum_vector, const Parameters& p = Parameters{}) {
   return momentum(q.data(), qd.data(), momentum_vector.data(), p);
+}
+inline void dynamics(const std::array<double, 2>& q, const std::array<double, 2>& qd, std::array<double, 4>& H, std::array<double, 2>& h, const Parameters& p = Parameters{}) {
+  return dynamics(q.data(), qd.data(), H.data(), h.data(), p);
+}
+inline void nonlinear_effects(const std::array<double, 2>& q, const std::array<double, 2>& qd, std::array<double, 2>& h, const Parameters& p = Parameters{}) {
+  return nonlinear_effects(q.data(), qd.data(), h.data(), p);
 }
 inline void inverse_dynamics(const std::array<double, 2>& q, const std::array<double, 2>& qd, const std::array<double, 2>& qdd, std::array<double, 2>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);

@@ -1322,6 +1322,16 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p) {
   r[2] = 0.0;
 }
 
+// dynamics: see the header.
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p) {
+  inertia_and_bias(q, qd, H, h, p);
+}
+
+// nonlinear_effects: see the header.
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p) {
+  bias(q, qd, h, p);
+}
+
 // inverse_dynamics: see the header.
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p) {
   free_floating_inverse_dynamics(q, qd, qdd, tau, p);
@@ -1331,7 +1341,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];
   if (!ldlt_factor<dof>(H)) {
     for (int i = 0; i < dof; ++i) qdd[i] = 0.0;
@@ -1414,7 +1424,7 @@ void link_origins(const double* q, double* origins, const Parameters& p) {
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -1422,7 +1432,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -1436,7 +1446,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -1444,7 +1454,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 

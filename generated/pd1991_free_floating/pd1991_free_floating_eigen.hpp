@@ -38,6 +38,12 @@ inline void generalized_jacobian(const Eigen::Matrix<double, 2, 1>& q, Eigen::Ma
 inline void base_cm_from_system_cm(const Eigen::Matrix<double, 2, 1>& q, Eigen::Matrix<double, 3, 1>& r, const Parameters& p = Parameters{}) {
   return base_cm_from_system_cm(q.data(), r.data(), p);
 }
+inline void dynamics(const Eigen::Matrix<double, 2, 1>& q, const Eigen::Matrix<double, 2, 1>& qd, Eigen::Matrix<double, 2, 2, Eigen::RowMajor>& H, Eigen::Matrix<double, 2, 1>& h, const Parameters& p = Parameters{}) {
+  return dynamics(q.data(), qd.data(), H.data(), h.data(), p);
+}
+inline void nonlinear_effects(const Eigen::Matrix<double, 2, 1>& q, const Eigen::Matrix<double, 2, 1>& qd, Eigen::Matrix<double, 2, 1>& h, const Parameters& p = Parameters{}) {
+  return nonlinear_effects(q.data(), qd.data(), h.data(), p);
+}
 inline void inverse_dynamics(const Eigen::Matrix<double, 2, 1>& q, const Eigen::Matrix<double, 2, 1>& qd, const Eigen::Matrix<double, 2, 1>& qdd, Eigen::Matrix<double, 2, 1>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);
 }

@@ -38,6 +38,8 @@ void table_mass_matrix(const double* q, double* H, const double* p) { mass_matri
 void table_bias(const double* q, const double* qd, double* b, const double* p) { bias(q, qd, b, parameters_from(p)); }
 void table_coriolis_matrix(const double* q, const double* qd, double* C, const double* p) { coriolis_matrix(q, qd, C, parameters_from(p)); }
 void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const double* p) { inverse_dynamics(q, qd, qdd, tau, parameters_from(p)); }
+void table_dynamics(const double* q, const double* qd, double* H, double* h, const double* p) { dynamics(q, qd, H, h, parameters_from(p)); }
+void table_nonlinear_effects(const double* q, const double* qd, double* h, const double* p) { nonlinear_effects(q, qd, h, parameters_from(p)); }
 runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const double* p) { return forward_dynamics(q, qd, tau, qdd, parameters_from(p)) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
 double table_kinetic_energy(const double* q, const double* qd, const double* p) { return kinetic_energy(q, qd, parameters_from(p)); }
 void table_full_mass_matrix(const double* q, double* Hf, const double* p) { full_mass_matrix(q, Hf, parameters_from(p)); }
@@ -71,6 +73,8 @@ const runtime::KernelTable& kernel_table() {
     t.bias = &table_bias;
     t.coriolis_matrix = &table_coriolis_matrix;
     t.inverse_dynamics = &table_inverse_dynamics;
+    t.dynamics = &table_dynamics;
+    t.nonlinear_effects = &table_nonlinear_effects;
     t.forward_dynamics = &table_forward_dynamics;
     t.kinetic_energy = &table_kinetic_energy;
     t.full_mass_matrix = &table_full_mass_matrix;

@@ -119,6 +119,21 @@ void generalized_jacobian(const double* q, double* J, const Parameters& p = Para
 // Operations: 16 mul, 11 add, 1 div, 4 calls
 void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Parameters{});
 
+// H(q) and h = C(q, qd) qd at one state (tau = H qdd + h).
+//   q [2]: coordinates
+//   qd [2]: rates
+//   H [2 x 2]: H(q), symmetric
+//   h [2]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 111 mul, 75 add, 2 div, 4 calls
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
+
+// h = C(q, qd) qd (the inverse dynamics at qdd = 0).
+//   q [2]: coordinates
+//   qd [2]: rates
+//   h [2]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 104 mul, 64 add, 2 div, 4 calls
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p = Parameters{});
+
 // Generalized forces tau = H*(q) qdd + C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [2]: coordinates
 //   qd [2]: rates
@@ -258,6 +273,12 @@ inline void generalized_jacobian(const std::array<double, 2>& q, std::array<doub
 }
 inline void base_cm_from_system_cm(const std::array<double, 2>& q, std::array<double, 3>& r, const Parameters& p = Parameters{}) {
   return base_cm_from_system_cm(q.data(), r.data(), p);
+}
+inline void dynamics(const std::array<double, 2>& q, const std::array<double, 2>& qd, std::array<double, 4>& H, std::array<double, 2>& h, const Parameters& p = Parameters{}) {
+  return dynamics(q.data(), qd.data(), H.data(), h.data(), p);
+}
+inline void nonlinear_effects(const std::array<double, 2>& q, const std::array<double, 2>& qd, std::array<double, 2>& h, const Parameters& p = Parameters{}) {
+  return nonlinear_effects(q.data(), qd.data(), h.data(), p);
 }
 inline void inverse_dynamics(const std::array<double, 2>& q, const std::array<double, 2>& qd, const std::array<double, 2>& qdd, std::array<double, 2>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);

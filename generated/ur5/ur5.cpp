@@ -956,648 +956,6 @@ void inertia_derivatives(const double* q, double* H, double* dH, const Parameter
   dH[215] = 0.0;
 }
 
-// H(q) and b = C(q, qd) qd from one program (shared subexpressions).
-// Operations: 395 mul, 292 add, 0 div, 10 calls
-void inertia_and_bias(const double* q, const double* qd, double* H, double* b, const Parameters& /*p*/) {
-  const double c_q2 = std::cos(q[1]);
-  const double s_q2 = std::sin(q[1]);
-  const double c_q3 = std::cos(q[2]);
-  const double s_q3 = std::sin(q[2]);
-  const double c_q4 = std::cos(q[3]);
-  const double s_q4 = std::sin(q[3]);
-  const double c_q5 = std::cos(q[4]);
-  const double s_q5 = std::sin(q[4]);
-  const double c_q6 = std::cos(q[5]);
-  const double s_q6 = std::sin(q[5]);
-  const double t0 = 0.0013218035474399 * s_q6;
-  const double t1 = c_q6 * t0;
-  const double t2 = 0.0013218035474399 * c_q6;
-  const double t3 = s_q6 * t2;
-  const double t4 = t1 - t3;
-  const double t5 = t4 * c_q5;
-  const double t6 = 0.003292500193635 * s_q5;
-  const double t7 = t5 + t6;
-  const double t8 = c_q4 * t7;
-  const double t9 = 0.0351648539 * c_q5;
-  const double t10 = 0.10915 * t9;
-  const double t11 = 2.0 * t10;
-  const double t12 = 0.01451879049525 * s_q5;
-  const double t13 = s_q5 * t12;
-  const double t14 = c_q6 * t2;
-  const double t15 = s_q6 * t0;
-  const double t16 = t14 + t15 + 0.00168332516775;
-  const double t17 = t16 + 0.0133945159639;
-  const double t18 = c_q5 * t17;
-  const double t19 = t18 * c_q5;
-  const double t20 = t11 + t13 + t19 + 0.01676141618525;
-  const double t21 = t20 + 0.0169331510639;
-  const double t22 = s_q4 * t21;
-  const double t23 = t8 - t22;
-  const double t24 = s_q4 * t23;
-  const double t25 = s_q4 * t7;
-  const double t26 = t14 + t15;
-  const double t27 = t26 + 0.0028853676364;
-  const double t28 = t11 + t27 + 0.01676141618525;
-  const double t29 = t28 + 0.0162419834275;
-  const double t30 = t29 * c_q4;
-  const double t31 = t25 - t30;
-  const double t32 = c_q4 * t31;
-  const double t33 = 0.150887345 * s_q4;
-  const double t34 = 0.0351648539 * s_q5;
-  const double t35 = t34 * c_q4;
-  const double t36 = t33 - t35;
-  const double t37 = 0.39225 * t36;
-  const double t38 = 2.0 * t37;
-  const double t39 = t24 + t32 + t38 - 0.40402113811875;
-  const double t40 = t39 - 0.170343938125;
-  const double t41 = t40 * c_q3;
-  const double t42 = c_q4 * t21;
-  const double t43 = t25 + t42;
-  const double t44 = s_q4 * t43;
-  const double t45 = s_q4 * t34;
-  const double t46 = 0.150887345 * c_q4;
-  const double t47 = t45 + t46;
-  const double t48 = 0.39225 * t47;
-  const double t49 = t29 * s_q4;
-  const double t50 = t8 + t49;
-  const double t51 = c_q4 * t50;
-  const double t52 = t44 - t48 - t51;
-  const double t53 = t52 * s_q3;
-  const double t54 = t41 - t53;
-  const double t55 = t54 * c_q3;
-  const double t56 = s_q4 * t50;
-  const double t57 = 0.7845 * t36;
-  const double t58 = c_q4 * t43;
-  const double t59 = t56 + t57 + t58 - t38;
-  const double t60 = t59 + 0.0058302425;
-  const double t61 = s_q3 * t60;
-  const double t62 = t52 * c_q3;
-  const double t63 = t61 + t62;
-  const double t64 = t63 * s_q3;
-  const double t65 = t47 * s_q3;
-  const double t66 = t36 - 1.030009275;
-  const double t67 = t66 - 0.5644425;
-  const double t68 = t67 * c_q3;
-  const double t69 = t65 + t68;
-  const double t70 = 0.425 * t69;
-  const double t71 = 2.0 * t70;
-  const double t72 = t55 - t64 + t71 - 0.8951594375;
-  const double t73 = t72 - 0.6207365654628;
-  const double t74 = c_q2 * t73;
-  const double t75 = t40 * s_q3;
-  const double t76 = t75 + t62;
-  const double t77 = t76 * c_q3;
-  const double t78 = t47 * c_q3;
-  const double t79 = s_q3 * t67;
-  const double t80 = t78 - t79;
-  const double t81 = 0.425 * t80;
-  const double t82 = t60 * c_q3;
-  const double t83 = t82 - t53;
-  const double t84 = s_q3 * t83;
-  const double t85 = t77 - t81 + t84;
-  const double t86 = s_q2 * t85;
-  const double t87 = t74 - t86;
-  const double t88 = c_q2 * t87;
-  const double t89 = s_q3 * t76;
-  const double t90 = t83 * c_q3;
-  const double t91 = 0.85 * t69;
-  const double t92 = t89 - t90 + t71 - t91;
-  const double t93 = t92 - 0.1229615592128;
-  const double t94 = s_q2 * t93;
-  const double t95 = c_q2 * t85;
-  const double t96 = t94 - t95;
-  const double t97 = s_q2 * t96;
-  const double t98 = t69 - 2.1062575;
-  const double t99 = t98 - 1.7835125;
-  const double t100 = t99 * s_q2;
-  const double t101 = c_q2 * t80;
-  const double t102 = t100 - t101;
-  const double t103 = 0.089159 * t102;
-  const double t104 = 2.0 * t103;
-  const double t105 = 0.178318 * t102;
-  const double t106 = t88 + t97 - t104 + t105;
-  const double t107 = t106 - 0.00667378213;
-  const double t108 = t9 + 0.153563135;
-  const double t109 = t108 + 0.13085965;
-  const double t110 = 0.39225 * t109;
-  const double t111 = 0.10915 * t34;
-  const double t112 = s_q5 * t18;
-  const double t113 = t12 * c_q5;
-  const double t114 = t111 + t112 - t113;
-  const double t115 = c_q4 * t114;
-  const double t116 = s_q5 * t4;
-  const double t117 = 0.003292500193635 * c_q5;
-  const double t118 = t116 - t117 - 0.01429525379775;
-  const double t119 = t118 - 0.002138246681;
-  const double t120 = t119 * s_q4;
-  const double t121 = t115 + t120;
-  const double t122 = t110 + t121;
-  const double t123 = t122 + 0.01495772625;
-  const double t124 = s_q3 * t123;
-  const double t125 = t119 * c_q4;
-  const double t126 = s_q4 * t114;
-  const double t127 = t125 - t126;
-  const double t128 = t127 * c_q3;
-  const double t129 = t124 - t128;
-  const double t130 = c_q2 * t129;
-  const double t131 = s_q3 * t127;
-  const double t132 = t123 * c_q3;
-  const double t133 = t131 + t132;
-  const double t134 = t109 + 0.061745;
-  const double t135 = 0.425 * t134;
-  const double t136 = t133 + t135;
-  const double t137 = t136 + 0.202178977;
-  const double t138 = s_q2 * t137;
-  const double t139 = t130 + t138;
-  const double t140 = s_q2 * t133;
-  const double t141 = t140 + t130;
-  const double t142 = s_q3 * t121;
-  const double t143 = t128 - t142;
-  const double t144 = c_q2 * t143;
-  const double t145 = t121 * c_q3;
-  const double t146 = t131 + t145;
-  const double t147 = s_q2 * t146;
-  const double t148 = t144 - t147;
-  const double t149 = 0.39225 * t34;
-  const double t150 = t27 + t10;
-  const double t151 = c_q4 * t150;
-  const double t152 = t149 + t151 - t25;
-  const double t153 = t152 * c_q3;
-  const double t154 = 0.425 * t34;
-  const double t155 = s_q4 * t150;
-  const double t156 = t8 + t155;
-  const double t157 = s_q3 * t156;
-  const double t158 = t153 + t154 - t157;
-  const double t159 = c_q2 * t158;
-  const double t160 = t156 * c_q3;
-  const double t161 = t152 * s_q3;
-  const double t162 = t160 + t161;
-  const double t163 = s_q2 * t162;
-  const double t164 = t159 - t163;
-  const double t165 = 0.000132117 * s_q5;
-  const double t166 = c_q4 * t165;
-  const double t167 = t166 * c_q3;
-  const double t168 = s_q4 * t165;
-  const double t169 = t168 * s_q3;
-  const double t170 = t167 - t169;
-  const double t171 = s_q2 * t170;
-  const double t172 = t168 * c_q3;
-  const double t173 = s_q3 * t166;
-  const double t174 = t172 + t173;
-  const double t175 = t174 * c_q2;
-  const double t176 = t171 + t175;
-  const double t177 = 0.2183 * t9;
-  const double t178 = 0.01451879049525 * c_q5;
-  const double t179 = t178 * c_q5;
-  const double t180 = s_q5 * t17;
-  const double t181 = s_q5 * t180;
-  const double t182 = t11 - t177 + t179 + t181;
-  const double t183 = t182 + 0.0028853676364;
-  const double t184 = t183 - t38 + 0.40402113811875;
-  const double t185 = t184 + 0.168707695625;
-  const double t186 = t185 - t71 + 0.8951594375;
-  const double t187 = t186 + 0.51288240625;
-  const double t188 = t185 - t70;
-  const double t189 = t36 * c_q3;
-  const double t190 = t45 + t46;
-  const double t191 = s_q3 * t190;
-  const double t192 = t189 + t191;
-  const double t193 = 0.425 * t192;
-  const double t194 = t183 - t37;
-  const double t195 = t193 - t194;
-  const double t196 = t9 * s_q4;
-  const double t197 = 0.39225 * t196;
-  const double t198 = t116 - t117;
-  const double t199 = t197 + t198;
-  const double t200 = t196 * c_q3;
-  const double t201 = t9 * c_q4;
-  const double t202 = t201 * s_q3;
-  const double t203 = t200 + t202;
-  const double t204 = 0.425 * t203;
-  const double t205 = t199 + t204;
-  const double t206 = 0.000132117 * c_q5;
-  const double t207 = qd[0] * c_q2;
-  const double t208 = t207 * t207;
-  const double t209 = qd[1] * qd[1];
-  const double t210 = t208 + t209;
-  const double t211 = 0.425 * s_q3 * t210;
-  const double t212 = qd[0] * s_q2;
-  const double t213 = t207 * t212;
-  const double t214 = 0.425 * t213 * c_q3;
-  const double t215 = t211 + t214;
-  const double t216 = 0.061745 * t215;
-  const double t217 = t207 * qd[1];
-  const double t218 = t217 * c_q3;
-  const double t219 = s_q3 * t212;
-  const double t220 = t207 * c_q3;
-  const double t221 = t219 - t220;
-  const double t222 = t221 * qd[2];
-  const double t223 = qd[1] * t212;
-  const double t224 = s_q3 * t223;
-  const double t225 = t218 - t222 - t224;
-  const double t226 = 0.0058302425 * t225;
-  const double t227 = t212 * c_q3;
-  const double t228 = t207 * s_q3;
-  const double t229 = t227 + t228;
-  const double t230 = 0.01495772625 * t229;
-  const double t231 = qd[1] + qd[2];
-  const double t232 = 0.168707695625 * t231;
-  const double t233 = t230 + t232;
-  const double t234 = t221 * t233;
-  const double t235 = c_q4 * t225;
-  const double t236 = t223 * c_q3;
-  const double t237 = s_q3 * t217;
-  const double t238 = qd[2] * t229;
-  const double t239 = t236 + t237 + t238;
-  const double t240 = s_q4 * t239;
-  const double t241 = s_q4 * t229;
-  const double t242 = t221 * c_q4;
-  const double t243 = t241 + t242;
-  const double t244 = t243 * qd[3];
-  const double t245 = t235 - t240 - t244;
-  const double t246 = 0.0169331510639 * t245;
-  const double t247 = 0.425 * s_q3 * t213;
-  const double t248 = 0.425 * t210 * c_q3;
-  const double t249 = t247 - t248;
-  const double t250 = 4000.0 * t249;
-  const double t251 = t221 * t221;
-  const double t252 = t231 * t231;
-  const double t253 = t251 + t252;
-  const double t254 = 1569.0 * t253;
-  const double t255 = t250 - t254;
-  const double t256 = 0.00025 * s_q4 * t255;
-  const double t257 = 4000.0 * t215;
-  const double t258 = t221 * t229;
-  const double t259 = 1569.0 * t258;
-  const double t260 = t257 - t259;
-  const double t261 = 0.00025 * t260 * c_q4;
-  const double t262 = t256 - t261;
-  const double t263 = 0.13085965 * t262;
-  const double t264 = s_q5 * t245;
-  const double t265 = t231 + qd[3];
-  const double t266 = s_q5 * t265;
-  const double t267 = c_q4 * t229;
-  const double t268 = t221 * s_q4;
-  const double t269 = t267 - t268;
-  const double t270 = t269 * c_q5;
-  const double t271 = t266 + t270;
-  const double t272 = t271 * qd[4];
-  const double t273 = t264 + t272;
-  const double t274 = 0.000132117 * t273;
-  const double t275 = t271 * s_q6;
-  const double t276 = qd[4] + t243;
-  const double t277 = c_q6 * t276;
-  const double t278 = t275 + t277;
-  const double t279 = 0.0013218035474399 * t278;
-  const double t280 = s_q6 * t276;
-  const double t281 = c_q6 * t271;
-  const double t282 = t280 - t281;
-  const double t283 = t279 * t282;
-  const double t284 = 0.0013218035474399 * t282;
-  const double t285 = t278 * t284;
-  const double t286 = t274 - t283 + t285;
-  const double t287 = s_q4 * t225;
-  const double t288 = c_q4 * t239;
-  const double t289 = t269 * qd[3];
-  const double t290 = t287 + t288 + t289;
-  const double t291 = c_q6 * t290;
-  const double t292 = qd[5] * t282;
-  const double t293 = s_q5 * t269;
-  const double t294 = t265 * c_q5;
-  const double t295 = t293 - t294;
-  const double t296 = t295 * qd[4];
-  const double t297 = t245 * c_q5;
-  const double t298 = t296 - t297;
-  const double t299 = t298 * s_q6;
-  const double t300 = t291 - t292 - t299;
-  const double t301 = t295 - qd[5];
-  const double t302 = t301 * t282;
-  const double t303 = t300 - t302;
-  const double t304 = 0.0152463939 * t303;
-  const double t305 = t265 * t269;
-  const double t306 = t305 - t290;
-  const double t307 = 2183.0 * t306;
-  const double t308 = 0.00025 * c_q4 * t255;
-  const double t309 = 0.00025 * t260 * s_q4;
-  const double t310 = t308 + t309;
-  const double t311 = 20000.0 * t310;
-  const double t312 = t307 - t311;
-  const double t313 = 5e-05 * t312 * c_q5;
-  const double t314 = t223 + t223;
-  const double t315 = 0.425 * t314;
-  const double t316 = t229 * t231;
-  const double t317 = t239 + t316;
-  const double t318 = 0.39225 * t317;
-  const double t319 = t315 + t318;
-  const double t320 = 20000.0 * t319;
-  const double t321 = t269 * t269;
-  const double t322 = t243 * t243;
-  const double t323 = t321 + t322;
-  const double t324 = 2183.0 * t323;
-  const double t325 = t320 + t324;
-  const double t326 = 5e-05 * t325 * s_q5;
-  const double t327 = t313 - t326;
-  const double t328 = 20000.0 * t327;
-  const double t329 = t271 * t276;
-  const double t330 = t329 - t273;
-  const double t331 = 1893.0 * t330;
-  const double t332 = t328 + t331;
-  const double t333 = 5e-05 * c_q6 * t332;
-  const double t334 = t265 * t243;
-  const double t335 = t334 + t245;
-  const double t336 = 0.10915 * t335;
-  const double t337 = t262 - t336;
-  const double t338 = 20000.0 * t337;
-  const double t339 = t271 * t271;
-  const double t340 = t295 * t295;
-  const double t341 = t339 + t340;
-  const double t342 = 1893.0 * t341;
-  const double t343 = t338 + t342;
-  const double t344 = 5e-05 * s_q6 * t343;
-  const double t345 = t333 + t344;
-  const double t346 = 0.1879 * t345;
-  const double t347 = t304 - t346;
-  const double t348 = c_q6 * t347;
-  const double t349 = c_q6 * t298;
-  const double t350 = qd[5] * t278;
-  const double t351 = s_q6 * t290;
-  const double t352 = t349 + t350 + t351;
-  const double t353 = t301 * t278;
-  const double t354 = t352 + t353;
-  const double t355 = 0.0152463939 * t354;
-  const double t356 = 5e-05 * t332 * s_q6;
-  const double t357 = 5e-05 * c_q6 * t343;
-  const double t358 = t356 - t357;
-  const double t359 = 0.1879 * t358;
-  const double t360 = t355 - t359;
-  const double t361 = s_q6 * t360;
-  const double t362 = t348 + t361;
-  const double t363 = 0.09465 * t362;
-  const double t364 = t286 + t363;
-  const double t365 = 0.001849429011 * t290;
-  const double t366 = 0.0133945159639 * t271;
-  const double t367 = t366 * t276;
-  const double t368 = 0.001849429011 * t295;
-  const double t369 = 0.0028853676364 * t276;
-  const double t370 = t368 + t369;
-  const double t371 = t271 * t370;
-  const double t372 = 0.0127033483275 * t273;
-  const double t373 = 0.11318415 * t327;
-  const double t374 = t364 + t365 - t367 + t371 + t372 - t373;
-  const double t375 = s_q5 * t374;
-  const double t376 = s_q6 * t347;
-  const double t377 = c_q6 * t360;
-  const double t378 = t376 - t377;
-  const double t379 = t295 * t276;
-  const double t380 = t379 + t298;
-  const double t381 = 0.01991846 * t380;
-  const double t382 = 0.11318415 * t341;
-  const double t383 = t378 - t381 - t382;
-  const double t384 = 1.219 * t337;
-  const double t385 = t383 - t384;
-  const double t386 = 0.10915 * t385;
-  const double t387 = 0.0133945159639 * t298;
-  const double t388 = t295 * t370;
-  const double t389 = 5e-05 * t325 * c_q5;
-  const double t390 = 5e-05 * s_q5 * t312;
-  const double t391 = t389 + t390;
-  const double t392 = 0.11318415 * t391;
-  const double t393 = 0.01991846 * t337;
-  const double t394 = 0.0127033483275 * t295;
-  const double t395 = 0.001849429011 * t276;
-  const double t396 = t394 + t395;
-  const double t397 = t276 * t396;
-  const double t398 = t282 * t282;
-  const double t399 = t278 * t278;
-  const double t400 = t398 + t399;
-  const double t401 = 0.0152463939 * t400;
-  const double t402 = t379 - t298;
-  const double t403 = 0.09465 * t402;
-  const double t404 = t391 + t403;
-  const double t405 = 0.1879 * t404;
-  const double t406 = t401 + t405;
-  const double t407 = 0.09465 * t406;
-  const double t408 = 0.0152463939 * t345;
-  const double t409 = t301 * t284;
-  const double t410 = 0.0013218035474399 * t300;
-  const double t411 = 0.000132117 * t301;
-  const double t412 = t282 * t411;
-  const double t413 = t408 + t409 - t410 - t412;
-  const double t414 = t413 * s_q6;
-  const double t415 = t301 * t279;
-  const double t416 = 0.0152463939 * t358;
-  const double t417 = t278 * t411;
-  const double t418 = 0.0013218035474399 * t352;
-  const double t419 = t415 - t416 - t417 + t418;
-  const double t420 = c_q6 * t419;
-  const double t421 = t407 - t414 - t420;
-  const double t422 = t387 + t388 - t392 + t393 - t397 - t421;
-  const double t423 = t422 * c_q5;
-  const double t424 = t375 + t386 - t423;
-  const double t425 = 0.002138246681 * t243;
-  const double t426 = 0.0028853676364 * t265;
-  const double t427 = t425 - t426;
-  const double t428 = t427 * t243;
-  const double t429 = 0.01991846 * t319;
-  const double t430 = 0.0162419834275 * t243;
-  const double t431 = 0.002138246681 * t265;
-  const double t432 = t430 - t431;
-  const double t433 = t265 * t432;
-  const double t434 = t246 - t263 + t424 + t428 + t429 + t433;
-  const double t435 = c_q4 * t434;
-  const double t436 = 0.0169331510639 * t269;
-  const double t437 = t436 * t265;
-  const double t438 = 0.13085965 * t310;
-  const double t439 = 0.11318415 * t402;
-  const double t440 = t276 * t276;
-  const double t441 = t339 + t440;
-  const double t442 = 0.01991846 * t441;
-  const double t443 = t439 + t406 + t442;
-  const double t444 = 1.219 * t391;
-  const double t445 = t443 + t444;
-  const double t446 = t445 * s_q5;
-  const double t447 = 0.11318415 * t330;
-  const double t448 = t271 * t295;
-  const double t449 = t448 + t290;
-  const double t450 = 0.01991846 * t449;
-  const double t451 = t447 - t450 - t362;
-  const double t452 = 1.219 * t327;
-  const double t453 = t451 + t452;
-  const double t454 = t453 * c_q5;
-  const double t455 = t446 + t454;
-  const double t456 = 0.10915 * t455;
-  const double t457 = c_q6 * t413;
-  const double t458 = t419 * s_q6;
-  const double t459 = t457 - t458;
-  const double t460 = 0.01991846 * t327;
-  const double t461 = 0.0028853676364 * t290;
-  const double t462 = 0.001849429011 * t273;
-  const double t463 = t366 * t295;
-  const double t464 = t271 * t396;
-  const double t465 = t459 + t460 - t461 - t462 - t463 + t464;
-  const double t466 = t456 + t465;
-  const double t467 = t269 * t427;
-  const double t468 = 0.0162419834275 * t290;
-  const double t469 = t437 - t438 + t466 + t467 - t468;
-  const double t470 = s_q4 * t469;
-  const double t471 = t435 - t470;
-  const double t472 = 0.170343938125 * t221;
-  const double t473 = t231 * t472;
-  const double t474 = t216 + t226 - t234 + t471 + t473;
-  const double t475 = s_q3 * t474;
-  const double t476 = 1.219 * t319;
-  const double t477 = t445 * c_q5;
-  const double t478 = t453 * s_q5;
-  const double t479 = t477 - t478;
-  const double t480 = 0.13085965 * t323;
-  const double t481 = t334 - t245;
-  const double t482 = 0.01991846 * t481;
-  const double t483 = t479 + t480 - t482;
-  const double t484 = t476 + t483;
-  const double t485 = 0.39225 * t484;
-  const double t486 = s_q4 * t434;
-  const double t487 = c_q4 * t469;
-  const double t488 = t485 - t486 - t487;
-  const double t489 = 0.5644425 * t315;
-  const double t490 = 0.061745 * t249;
-  const double t491 = t233 * t229;
-  const double t492 = 0.01495772625 * t231;
-  const double t493 = 0.0058302425 * t229;
-  const double t494 = t492 + t493;
-  const double t495 = t494 * t231;
-  const double t496 = 0.170343938125 * t239;
-  const double t497 = t488 + t489 + t490 + t491 - t495 + t496;
-  const double t498 = t497 * c_q3;
-  const double t499 = 2.33 * t315;
-  const double t500 = t229 * t229;
-  const double t501 = t251 + t500;
-  const double t502 = 0.061745 * t501;
-  const double t503 = 0.5644425 * t317;
-  const double t504 = t484 + t502 + t503;
-  const double t505 = t499 + t504;
-  const double t506 = 0.425 * t505;
-  const double t507 = t475 - t498 - t506;
-  const double t508 = 0.6207365654628 * t223;
-  const double t509 = 0.51288240625 * qd[1];
-  const double t510 = 0.202178977 * t212;
-  const double t511 = t509 + t510;
-  const double t512 = t212 * t511;
-  const double t513 = 0.1229615592128 * t212;
-  const double t514 = 0.202178977 * qd[1];
-  const double t515 = t513 + t514;
-  const double t516 = qd[1] * t515;
-  const double t517 = t507 - t508 - t512 + t516;
-  const double t518 = c_q2 * t517;
-  const double t519 = 0.1229615592128 * t217;
-  const double t520 = t474 * c_q3;
-  const double t521 = t497 * s_q3;
-  const double t522 = t520 + t521;
-  const double t523 = 0.6207365654628 * t207;
-  const double t524 = t523 * qd[1];
-  const double t525 = t207 * t511;
-  const double t526 = t519 + t522 - t524 + t525;
-  const double t527 = s_q2 * t526;
-  const double t528 = t518 + t527;
-  const double t529 = t239 - t316;
-  const double t530 = 0.061745 * t529;
-  const double t531 = 1.219 * t262;
-  const double t532 = 0.13085965 * t335;
-  const double t533 = t265 * t265;
-  const double t534 = t533 + t321;
-  const double t535 = 0.01991846 * t534;
-  const double t536 = t385 + t532 - t535;
-  const double t537 = t531 - t536;
-  const double t538 = t537 * s_q4;
-  const double t539 = 0.13085965 * t306;
-  const double t540 = t269 * t243;
-  const double t541 = 0.01991846 * t540;
-  const double t542 = t539 + t541 + t455;
-  const double t543 = 1.219 * t310;
-  const double t544 = t542 - t543;
-  const double t545 = c_q4 * t544;
-  const double t546 = t538 - t545;
-  const double t547 = 0.5644425 * t253;
-  const double t548 = t530 + t546 - t547;
-  const double t549 = 2.33 * t249;
-  const double t550 = t548 + t549;
-  const double t551 = t550 * s_q3;
-  const double t552 = t221 * t231;
-  const double t553 = t225 + t552;
-  const double t554 = 0.061745 * t553;
-  const double t555 = s_q4 * t544;
-  const double t556 = t537 * c_q4;
-  const double t557 = t555 + t556;
-  const double t558 = 0.5644425 * t258;
-  const double t559 = t554 - t557 - t558;
-  const double t560 = 2.33 * t215;
-  const double t561 = t559 + t560;
-  const double t562 = t561 * c_q3;
-  const double t563 = t551 + t562;
-  const double t564 = 0.425 * t563;
-  const double t565 = 0.5644425 * t215;
-  const double t566 = 0.01495772625 * t225;
-  const double t567 = 0.002138246681 * t290;
-  const double t568 = s_q5 * t422;
-  const double t569 = c_q5 * t374;
-  const double t570 = t568 + t569;
-  const double t571 = t436 * t243;
-  const double t572 = t432 * t269;
-  const double t573 = 0.01991846 * t310;
-  const double t574 = t567 + t570 - t571 + t572 + t573;
-  const double t575 = 0.39225 * t557;
-  const double t576 = t574 + t575;
-  const double t577 = t221 * t494;
-  const double t578 = t229 * t472;
-  const double t579 = t565 + t566 - t576 + t577 - t578;
-  const double t580 = t564 + t579;
-  const double t581 = 0.202178977 * t217;
-  const double t582 = t523 * t212;
-  const double t583 = t207 * t515;
-  const double t584 = t580 + t581 + t582 - t583;
-  H[0] = -t107;
-  H[1] = t139;
-  H[6] = t139;
-  H[2] = t141;
-  H[12] = t141;
-  H[3] = -t148;
-  H[18] = -t148;
-  H[4] = -t164;
-  H[24] = -t164;
-  H[5] = -t176;
-  H[30] = -t176;
-  H[7] = t187;
-  H[8] = t188;
-  H[13] = t188;
-  H[9] = -t195;
-  H[19] = -t195;
-  H[10] = t205;
-  H[25] = t205;
-  H[11] = t206;
-  H[31] = t206;
-  H[14] = t185;
-  H[15] = t194;
-  H[20] = t194;
-  H[16] = t199;
-  H[26] = t199;
-  H[17] = t206;
-  H[32] = t206;
-  H[21] = t183;
-  H[22] = t198;
-  H[27] = t198;
-  H[23] = t206;
-  H[33] = t206;
-  H[28] = t27;
-  H[29] = 0.0;
-  H[34] = 0.0;
-  H[35] = 0.000132117;
-  b[0] = t528;
-  b[1] = t584;
-  b[2] = t579;
-  b[3] = -t574;
-  b[4] = -t465;
-  b[5] = -t286;
-}
-
 }  // namespace
 
 // gravity: see the header.
@@ -2841,6 +2199,1067 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
   momentum_vector[5] = -t244;
 }
 
+// dynamics: see the header.
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& /*p*/) {
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double c_q3 = std::cos(q[2]);
+  const double s_q3 = std::sin(q[2]);
+  const double c_q4 = std::cos(q[3]);
+  const double s_q4 = std::sin(q[3]);
+  const double c_q5 = std::cos(q[4]);
+  const double s_q5 = std::sin(q[4]);
+  const double c_q6 = std::cos(q[5]);
+  const double s_q6 = std::sin(q[5]);
+  const double t0 = 0.0013218035474399 * s_q6;
+  const double t1 = c_q6 * t0;
+  const double t2 = 0.0013218035474399 * c_q6;
+  const double t3 = s_q6 * t2;
+  const double t4 = t1 - t3;
+  const double t5 = t4 * c_q5;
+  const double t6 = 0.003292500193635 * s_q5;
+  const double t7 = t5 + t6;
+  const double t8 = c_q4 * t7;
+  const double t9 = 0.0351648539 * c_q5;
+  const double t10 = 0.10915 * t9;
+  const double t11 = 2.0 * t10;
+  const double t12 = 0.01451879049525 * s_q5;
+  const double t13 = s_q5 * t12;
+  const double t14 = c_q6 * t2;
+  const double t15 = s_q6 * t0;
+  const double t16 = t14 + t15 + 0.00168332516775;
+  const double t17 = t16 + 0.0133945159639;
+  const double t18 = c_q5 * t17;
+  const double t19 = t18 * c_q5;
+  const double t20 = t11 + t13 + t19 + 0.01676141618525;
+  const double t21 = t20 + 0.0169331510639;
+  const double t22 = s_q4 * t21;
+  const double t23 = t8 - t22;
+  const double t24 = s_q4 * t23;
+  const double t25 = s_q4 * t7;
+  const double t26 = t14 + t15;
+  const double t27 = t26 + 0.0028853676364;
+  const double t28 = t11 + t27 + 0.01676141618525;
+  const double t29 = t28 + 0.0162419834275;
+  const double t30 = t29 * c_q4;
+  const double t31 = t25 - t30;
+  const double t32 = c_q4 * t31;
+  const double t33 = 0.150887345 * s_q4;
+  const double t34 = 0.0351648539 * s_q5;
+  const double t35 = t34 * c_q4;
+  const double t36 = t33 - t35;
+  const double t37 = 0.39225 * t36;
+  const double t38 = 2.0 * t37;
+  const double t39 = t24 + t32 + t38 - 0.40402113811875;
+  const double t40 = t39 - 0.170343938125;
+  const double t41 = t40 * c_q3;
+  const double t42 = c_q4 * t21;
+  const double t43 = t25 + t42;
+  const double t44 = s_q4 * t43;
+  const double t45 = s_q4 * t34;
+  const double t46 = 0.150887345 * c_q4;
+  const double t47 = t45 + t46;
+  const double t48 = 0.39225 * t47;
+  const double t49 = t29 * s_q4;
+  const double t50 = t8 + t49;
+  const double t51 = c_q4 * t50;
+  const double t52 = t44 - t48 - t51;
+  const double t53 = t52 * s_q3;
+  const double t54 = t41 - t53;
+  const double t55 = t54 * c_q3;
+  const double t56 = s_q4 * t50;
+  const double t57 = 0.7845 * t36;
+  const double t58 = c_q4 * t43;
+  const double t59 = t56 + t57 + t58 - t38;
+  const double t60 = t59 + 0.0058302425;
+  const double t61 = s_q3 * t60;
+  const double t62 = t52 * c_q3;
+  const double t63 = t61 + t62;
+  const double t64 = t63 * s_q3;
+  const double t65 = t47 * s_q3;
+  const double t66 = t36 - 1.030009275;
+  const double t67 = t66 - 0.5644425;
+  const double t68 = t67 * c_q3;
+  const double t69 = t65 + t68;
+  const double t70 = 0.425 * t69;
+  const double t71 = 2.0 * t70;
+  const double t72 = t55 - t64 + t71 - 0.8951594375;
+  const double t73 = t72 - 0.6207365654628;
+  const double t74 = c_q2 * t73;
+  const double t75 = t40 * s_q3;
+  const double t76 = t75 + t62;
+  const double t77 = t76 * c_q3;
+  const double t78 = t47 * c_q3;
+  const double t79 = s_q3 * t67;
+  const double t80 = t78 - t79;
+  const double t81 = 0.425 * t80;
+  const double t82 = t60 * c_q3;
+  const double t83 = t82 - t53;
+  const double t84 = s_q3 * t83;
+  const double t85 = t77 - t81 + t84;
+  const double t86 = s_q2 * t85;
+  const double t87 = t74 - t86;
+  const double t88 = c_q2 * t87;
+  const double t89 = s_q3 * t76;
+  const double t90 = t83 * c_q3;
+  const double t91 = 0.85 * t69;
+  const double t92 = t89 - t90 + t71 - t91;
+  const double t93 = t92 - 0.1229615592128;
+  const double t94 = s_q2 * t93;
+  const double t95 = c_q2 * t85;
+  const double t96 = t94 - t95;
+  const double t97 = s_q2 * t96;
+  const double t98 = t69 - 2.1062575;
+  const double t99 = t98 - 1.7835125;
+  const double t100 = t99 * s_q2;
+  const double t101 = c_q2 * t80;
+  const double t102 = t100 - t101;
+  const double t103 = 0.089159 * t102;
+  const double t104 = 2.0 * t103;
+  const double t105 = 0.178318 * t102;
+  const double t106 = t88 + t97 - t104 + t105;
+  const double t107 = t106 - 0.00667378213;
+  const double t108 = t9 + 0.153563135;
+  const double t109 = t108 + 0.13085965;
+  const double t110 = 0.39225 * t109;
+  const double t111 = 0.10915 * t34;
+  const double t112 = s_q5 * t18;
+  const double t113 = t12 * c_q5;
+  const double t114 = t111 + t112 - t113;
+  const double t115 = c_q4 * t114;
+  const double t116 = s_q5 * t4;
+  const double t117 = 0.003292500193635 * c_q5;
+  const double t118 = t116 - t117 - 0.01429525379775;
+  const double t119 = t118 - 0.002138246681;
+  const double t120 = t119 * s_q4;
+  const double t121 = t115 + t120;
+  const double t122 = t110 + t121;
+  const double t123 = t122 + 0.01495772625;
+  const double t124 = s_q3 * t123;
+  const double t125 = t119 * c_q4;
+  const double t126 = s_q4 * t114;
+  const double t127 = t125 - t126;
+  const double t128 = t127 * c_q3;
+  const double t129 = t124 - t128;
+  const double t130 = c_q2 * t129;
+  const double t131 = s_q3 * t127;
+  const double t132 = t123 * c_q3;
+  const double t133 = t131 + t132;
+  const double t134 = t109 + 0.061745;
+  const double t135 = 0.425 * t134;
+  const double t136 = t133 + t135;
+  const double t137 = t136 + 0.202178977;
+  const double t138 = s_q2 * t137;
+  const double t139 = t130 + t138;
+  const double t140 = s_q2 * t133;
+  const double t141 = t140 + t130;
+  const double t142 = s_q3 * t121;
+  const double t143 = t128 - t142;
+  const double t144 = c_q2 * t143;
+  const double t145 = t121 * c_q3;
+  const double t146 = t131 + t145;
+  const double t147 = s_q2 * t146;
+  const double t148 = t144 - t147;
+  const double t149 = 0.39225 * t34;
+  const double t150 = t27 + t10;
+  const double t151 = c_q4 * t150;
+  const double t152 = t149 + t151 - t25;
+  const double t153 = t152 * c_q3;
+  const double t154 = 0.425 * t34;
+  const double t155 = s_q4 * t150;
+  const double t156 = t8 + t155;
+  const double t157 = s_q3 * t156;
+  const double t158 = t153 + t154 - t157;
+  const double t159 = c_q2 * t158;
+  const double t160 = t156 * c_q3;
+  const double t161 = t152 * s_q3;
+  const double t162 = t160 + t161;
+  const double t163 = s_q2 * t162;
+  const double t164 = t159 - t163;
+  const double t165 = 0.000132117 * s_q5;
+  const double t166 = c_q4 * t165;
+  const double t167 = t166 * c_q3;
+  const double t168 = s_q4 * t165;
+  const double t169 = t168 * s_q3;
+  const double t170 = t167 - t169;
+  const double t171 = s_q2 * t170;
+  const double t172 = t168 * c_q3;
+  const double t173 = s_q3 * t166;
+  const double t174 = t172 + t173;
+  const double t175 = t174 * c_q2;
+  const double t176 = t171 + t175;
+  const double t177 = 0.2183 * t9;
+  const double t178 = 0.01451879049525 * c_q5;
+  const double t179 = t178 * c_q5;
+  const double t180 = s_q5 * t17;
+  const double t181 = s_q5 * t180;
+  const double t182 = t11 - t177 + t179 + t181;
+  const double t183 = t182 + 0.0028853676364;
+  const double t184 = t183 - t38 + 0.40402113811875;
+  const double t185 = t184 + 0.168707695625;
+  const double t186 = t185 - t71 + 0.8951594375;
+  const double t187 = t186 + 0.51288240625;
+  const double t188 = t185 - t70;
+  const double t189 = t36 * c_q3;
+  const double t190 = t45 + t46;
+  const double t191 = s_q3 * t190;
+  const double t192 = t189 + t191;
+  const double t193 = 0.425 * t192;
+  const double t194 = t183 - t37;
+  const double t195 = t193 - t194;
+  const double t196 = t9 * s_q4;
+  const double t197 = 0.39225 * t196;
+  const double t198 = t116 - t117;
+  const double t199 = t197 + t198;
+  const double t200 = t196 * c_q3;
+  const double t201 = t9 * c_q4;
+  const double t202 = t201 * s_q3;
+  const double t203 = t200 + t202;
+  const double t204 = 0.425 * t203;
+  const double t205 = t199 + t204;
+  const double t206 = 0.000132117 * c_q5;
+  const double t207 = qd[0] * c_q2;
+  const double t208 = t207 * qd[1];
+  const double t209 = 0.1229615592128 * t208;
+  const double t210 = 0.6207365654628 * t207;
+  const double t211 = t210 * qd[1];
+  const double t212 = 0.51288240625 * qd[1];
+  const double t213 = qd[0] * s_q2;
+  const double t214 = 0.202178977 * t213;
+  const double t215 = t212 + t214;
+  const double t216 = t207 * t215;
+  const double t217 = t207 * t207;
+  const double t218 = qd[1] * qd[1];
+  const double t219 = t217 + t218;
+  const double t220 = 17.0 * t219;
+  const double t221 = 9.81 * s_q2;
+  const double t222 = 40.0 * t221;
+  const double t223 = t220 + t222;
+  const double t224 = 0.025 * t223 * s_q3;
+  const double t225 = t207 * t213;
+  const double t226 = 17.0 * t225;
+  const double t227 = 9.81 * c_q2;
+  const double t228 = 40.0 * t227;
+  const double t229 = t226 - t228;
+  const double t230 = 0.025 * t229 * c_q3;
+  const double t231 = t224 + t230;
+  const double t232 = 0.061745 * t231;
+  const double t233 = t213 * c_q3;
+  const double t234 = t207 * s_q3;
+  const double t235 = t233 + t234;
+  const double t236 = c_q4 * t235;
+  const double t237 = s_q3 * t213;
+  const double t238 = t207 * c_q3;
+  const double t239 = t237 - t238;
+  const double t240 = t239 * s_q4;
+  const double t241 = t236 - t240;
+  const double t242 = 0.0169331510639 * t241;
+  const double t243 = qd[1] + qd[2];
+  const double t244 = t243 + qd[3];
+  const double t245 = t242 * t244;
+  const double t246 = s_q5 * t241;
+  const double t247 = t244 * c_q5;
+  const double t248 = t246 - t247;
+  const double t249 = t248 - qd[5];
+  const double t250 = s_q4 * t235;
+  const double t251 = t239 * c_q4;
+  const double t252 = t250 + t251;
+  const double t253 = qd[4] + t252;
+  const double t254 = s_q6 * t253;
+  const double t255 = s_q5 * t244;
+  const double t256 = t241 * c_q5;
+  const double t257 = t255 + t256;
+  const double t258 = c_q6 * t257;
+  const double t259 = t254 - t258;
+  const double t260 = 0.0013218035474399 * t259;
+  const double t261 = t249 * t260;
+  const double t262 = t244 * t252;
+  const double t263 = t208 * c_q3;
+  const double t264 = t239 * qd[2];
+  const double t265 = qd[1] * t213;
+  const double t266 = s_q3 * t265;
+  const double t267 = t263 - t264 - t266;
+  const double t268 = c_q4 * t267;
+  const double t269 = t265 * c_q3;
+  const double t270 = s_q3 * t208;
+  const double t271 = qd[2] * t235;
+  const double t272 = t269 + t270 + t271;
+  const double t273 = s_q4 * t272;
+  const double t274 = t252 * qd[3];
+  const double t275 = t268 - t273 - t274;
+  const double t276 = t262 + t275;
+  const double t277 = 0.10915 * t276;
+  const double t278 = t239 * t235;
+  const double t279 = 1569.0 * t278;
+  const double t280 = 4000.0 * t231;
+  const double t281 = t279 - t280;
+  const double t282 = 0.00025 * t281 * c_q4;
+  const double t283 = t239 * t239;
+  const double t284 = t243 * t243;
+  const double t285 = t283 + t284;
+  const double t286 = 1569.0 * t285;
+  const double t287 = 0.025 * t223 * c_q3;
+  const double t288 = 0.025 * t229 * s_q3;
+  const double t289 = t287 - t288;
+  const double t290 = 4000.0 * t289;
+  const double t291 = t286 + t290;
+  const double t292 = 0.00025 * s_q4 * t291;
+  const double t293 = t282 - t292;
+  const double t294 = t277 - t293;
+  const double t295 = 20000.0 * t294;
+  const double t296 = t257 * t257;
+  const double t297 = t248 * t248;
+  const double t298 = t296 + t297;
+  const double t299 = 1893.0 * t298;
+  const double t300 = t295 - t299;
+  const double t301 = 5e-05 * s_q6 * t300;
+  const double t302 = t257 * t253;
+  const double t303 = s_q5 * t275;
+  const double t304 = t257 * qd[4];
+  const double t305 = t303 + t304;
+  const double t306 = t302 - t305;
+  const double t307 = 1893.0 * t306;
+  const double t308 = t244 * t241;
+  const double t309 = s_q4 * t267;
+  const double t310 = c_q4 * t272;
+  const double t311 = t241 * qd[3];
+  const double t312 = t309 + t310 + t311;
+  const double t313 = t308 - t312;
+  const double t314 = 2183.0 * t313;
+  const double t315 = 0.00025 * t281 * s_q4;
+  const double t316 = 0.00025 * c_q4 * t291;
+  const double t317 = t315 + t316;
+  const double t318 = 20000.0 * t317;
+  const double t319 = t314 + t318;
+  const double t320 = 5e-05 * c_q5 * t319;
+  const double t321 = t265 + t265;
+  const double t322 = 0.425 * t321;
+  const double t323 = t235 * t243;
+  const double t324 = t272 + t323;
+  const double t325 = 0.39225 * t324;
+  const double t326 = t322 + t325;
+  const double t327 = 20000.0 * t326;
+  const double t328 = t241 * t241;
+  const double t329 = t252 * t252;
+  const double t330 = t328 + t329;
+  const double t331 = 2183.0 * t330;
+  const double t332 = t327 + t331;
+  const double t333 = 5e-05 * t332 * s_q5;
+  const double t334 = t320 - t333;
+  const double t335 = 20000.0 * t334;
+  const double t336 = t307 + t335;
+  const double t337 = 5e-05 * c_q6 * t336;
+  const double t338 = t301 - t337;
+  const double t339 = 0.0152463939 * t338;
+  const double t340 = c_q6 * t312;
+  const double t341 = qd[5] * t259;
+  const double t342 = t248 * qd[4];
+  const double t343 = t275 * c_q5;
+  const double t344 = t342 - t343;
+  const double t345 = t344 * s_q6;
+  const double t346 = t340 - t341 - t345;
+  const double t347 = 0.0013218035474399 * t346;
+  const double t348 = 0.000132117 * t249;
+  const double t349 = t259 * t348;
+  const double t350 = t261 - t339 - t347 - t349;
+  const double t351 = c_q6 * t350;
+  const double t352 = t257 * s_q6;
+  const double t353 = c_q6 * t253;
+  const double t354 = t352 + t353;
+  const double t355 = 0.0013218035474399 * t354;
+  const double t356 = t249 * t355;
+  const double t357 = 5e-05 * t336 * s_q6;
+  const double t358 = 5e-05 * c_q6 * t300;
+  const double t359 = t357 + t358;
+  const double t360 = 0.0152463939 * t359;
+  const double t361 = t354 * t348;
+  const double t362 = c_q6 * t344;
+  const double t363 = qd[5] * t354;
+  const double t364 = s_q6 * t312;
+  const double t365 = t362 + t363 + t364;
+  const double t366 = 0.0013218035474399 * t365;
+  const double t367 = t356 - t360 - t361 + t366;
+  const double t368 = t367 * s_q6;
+  const double t369 = t351 - t368;
+  const double t370 = 0.01991846 * t334;
+  const double t371 = 0.0028853676364 * t312;
+  const double t372 = 0.001849429011 * t305;
+  const double t373 = 0.0133945159639 * t257;
+  const double t374 = t373 * t248;
+  const double t375 = 0.0127033483275 * t248;
+  const double t376 = 0.001849429011 * t253;
+  const double t377 = t375 + t376;
+  const double t378 = t257 * t377;
+  const double t379 = t369 + t370 - t371 - t372 - t374 + t378;
+  const double t380 = 1.219 * t334;
+  const double t381 = 0.11318415 * t306;
+  const double t382 = t257 * t248;
+  const double t383 = t382 + t312;
+  const double t384 = 0.01991846 * t383;
+  const double t385 = t249 * t259;
+  const double t386 = t346 - t385;
+  const double t387 = 0.0152463939 * t386;
+  const double t388 = 0.1879 * t338;
+  const double t389 = t387 + t388;
+  const double t390 = c_q6 * t389;
+  const double t391 = t249 * t354;
+  const double t392 = t365 + t391;
+  const double t393 = 0.0152463939 * t392;
+  const double t394 = 0.1879 * t359;
+  const double t395 = t393 - t394;
+  const double t396 = s_q6 * t395;
+  const double t397 = t390 + t396;
+  const double t398 = t381 - t384 - t397;
+  const double t399 = t380 + t398;
+  const double t400 = t399 * c_q5;
+  const double t401 = 5e-05 * t332 * c_q5;
+  const double t402 = 5e-05 * s_q5 * t319;
+  const double t403 = t401 + t402;
+  const double t404 = 1.219 * t403;
+  const double t405 = t248 * t253;
+  const double t406 = t405 - t344;
+  const double t407 = 0.11318415 * t406;
+  const double t408 = t253 * t253;
+  const double t409 = t296 + t408;
+  const double t410 = 0.01991846 * t409;
+  const double t411 = t259 * t259;
+  const double t412 = t354 * t354;
+  const double t413 = t411 + t412;
+  const double t414 = 0.0152463939 * t413;
+  const double t415 = 0.09465 * t406;
+  const double t416 = t403 + t415;
+  const double t417 = 0.1879 * t416;
+  const double t418 = t414 + t417;
+  const double t419 = t407 + t410 + t418;
+  const double t420 = t404 + t419;
+  const double t421 = s_q5 * t420;
+  const double t422 = t400 + t421;
+  const double t423 = 0.10915 * t422;
+  const double t424 = t379 + t423;
+  const double t425 = 0.13085965 * t317;
+  const double t426 = 0.002138246681 * t252;
+  const double t427 = 0.0028853676364 * t244;
+  const double t428 = t426 - t427;
+  const double t429 = t241 * t428;
+  const double t430 = 0.0162419834275 * t312;
+  const double t431 = t245 + t424 + t425 + t429 - t430;
+  const double t432 = t431 * s_q4;
+  const double t433 = 0.0169331510639 * t275;
+  const double t434 = 0.13085965 * t293;
+  const double t435 = t405 + t344;
+  const double t436 = 0.01991846 * t435;
+  const double t437 = 0.11318415 * t298;
+  const double t438 = c_q6 * t395;
+  const double t439 = s_q6 * t389;
+  const double t440 = t438 - t439;
+  const double t441 = t436 + t437 + t440;
+  const double t442 = 1.219 * t294;
+  const double t443 = t441 - t442;
+  const double t444 = 0.10915 * t443;
+  const double t445 = 0.0133945159639 * t344;
+  const double t446 = 0.11318415 * t403;
+  const double t447 = 0.001849429011 * t248;
+  const double t448 = 0.0028853676364 * t253;
+  const double t449 = t447 + t448;
+  const double t450 = t248 * t449;
+  const double t451 = 0.01991846 * t294;
+  const double t452 = 0.09465 * t418;
+  const double t453 = c_q6 * t367;
+  const double t454 = s_q6 * t350;
+  const double t455 = t452 - t453 - t454;
+  const double t456 = t253 * t377;
+  const double t457 = t445 - t446 + t450 - t451 - t455 - t456;
+  const double t458 = c_q5 * t457;
+  const double t459 = 0.001849429011 * t312;
+  const double t460 = t373 * t253;
+  const double t461 = 0.11318415 * t334;
+  const double t462 = t257 * t449;
+  const double t463 = 0.0127033483275 * t305;
+  const double t464 = 0.09465 * t397;
+  const double t465 = 0.000132117 * t305;
+  const double t466 = t355 * t259;
+  const double t467 = t354 * t260;
+  const double t468 = t465 - t466 + t467;
+  const double t469 = t464 + t468;
+  const double t470 = t459 - t460 - t461 + t462 + t463 + t469;
+  const double t471 = s_q5 * t470;
+  const double t472 = t444 + t458 - t471;
+  const double t473 = t428 * t252;
+  const double t474 = 0.01991846 * t326;
+  const double t475 = 0.0162419834275 * t252;
+  const double t476 = 0.002138246681 * t244;
+  const double t477 = t475 - t476;
+  const double t478 = t244 * t477;
+  const double t479 = t433 - t434 - t472 + t473 + t474 + t478;
+  const double t480 = t479 * c_q4;
+  const double t481 = t432 - t480;
+  const double t482 = 0.0058302425 * t267;
+  const double t483 = 0.01495772625 * t235;
+  const double t484 = 0.168707695625 * t243;
+  const double t485 = t483 + t484;
+  const double t486 = t239 * t485;
+  const double t487 = 0.170343938125 * t239;
+  const double t488 = t243 * t487;
+  const double t489 = t232 - t481 + t482 - t486 + t488;
+  const double t490 = t489 * c_q3;
+  const double t491 = 0.5644425 * t322;
+  const double t492 = 0.061745 * t289;
+  const double t493 = t485 * t235;
+  const double t494 = t431 * c_q4;
+  const double t495 = 1.219 * t326;
+  const double t496 = c_q5 * t420;
+  const double t497 = s_q5 * t399;
+  const double t498 = t496 - t497;
+  const double t499 = 0.13085965 * t330;
+  const double t500 = t262 - t275;
+  const double t501 = 0.01991846 * t500;
+  const double t502 = t498 + t499 - t501;
+  const double t503 = t495 + t502;
+  const double t504 = 0.39225 * t503;
+  const double t505 = s_q4 * t479;
+  const double t506 = t494 - t504 + t505;
+  const double t507 = 0.01495772625 * t243;
+  const double t508 = 0.0058302425 * t235;
+  const double t509 = t507 + t508;
+  const double t510 = t509 * t243;
+  const double t511 = 0.170343938125 * t272;
+  const double t512 = t491 - t492 + t493 - t506 - t510 + t511;
+  const double t513 = s_q3 * t512;
+  const double t514 = t490 + t513;
+  const double t515 = 0.95143048 * t227;
+  const double t516 = t209 - t211 + t216 + t514 - t515;
+  const double t517 = t516 * s_q2;
+  const double t518 = 0.95143048 * t221;
+  const double t519 = 0.6207365654628 * t265;
+  const double t520 = t213 * t215;
+  const double t521 = t512 * c_q3;
+  const double t522 = s_q3 * t489;
+  const double t523 = 2.33 * t322;
+  const double t524 = t235 * t235;
+  const double t525 = t283 + t524;
+  const double t526 = 0.061745 * t525;
+  const double t527 = 0.5644425 * t324;
+  const double t528 = t526 + t503 + t527;
+  const double t529 = t523 + t528;
+  const double t530 = 0.425 * t529;
+  const double t531 = t521 - t522 + t530;
+  const double t532 = 0.1229615592128 * t213;
+  const double t533 = 0.202178977 * qd[1];
+  const double t534 = t532 + t533;
+  const double t535 = qd[1] * t534;
+  const double t536 = t518 - t519 - t520 - t531 + t535;
+  const double t537 = c_q2 * t536;
+  const double t538 = t517 + t537;
+  const double t539 = 1.7835125 * t227;
+  const double t540 = 0.01991846 * t317;
+  const double t541 = 0.002138246681 * t312;
+  const double t542 = t470 * c_q5;
+  const double t543 = s_q5 * t457;
+  const double t544 = t542 + t543;
+  const double t545 = t242 * t252;
+  const double t546 = t477 * t241;
+  const double t547 = t540 - t541 - t544 + t545 - t546;
+  const double t548 = 0.13085965 * t276;
+  const double t549 = t244 * t244;
+  const double t550 = t549 + t328;
+  const double t551 = 0.01991846 * t550;
+  const double t552 = t548 - t551 - t443;
+  const double t553 = 1.219 * t293;
+  const double t554 = t552 - t553;
+  const double t555 = t554 * c_q4;
+  const double t556 = 0.13085965 * t313;
+  const double t557 = t241 * t252;
+  const double t558 = 0.01991846 * t557;
+  const double t559 = t556 + t558 + t422;
+  const double t560 = 1.219 * t317;
+  const double t561 = t559 + t560;
+  const double t562 = t561 * s_q4;
+  const double t563 = t555 - t562;
+  const double t564 = 0.39225 * t563;
+  const double t565 = t547 + t564;
+  const double t566 = 0.01495772625 * t267;
+  const double t567 = 0.5644425 * t231;
+  const double t568 = t239 * t509;
+  const double t569 = t235 * t487;
+  const double t570 = t565 + t566 + t567 + t568 - t569;
+  const double t571 = t272 - t323;
+  const double t572 = 0.061745 * t571;
+  const double t573 = t554 * s_q4;
+  const double t574 = t561 * c_q4;
+  const double t575 = t573 + t574;
+  const double t576 = 0.5644425 * t285;
+  const double t577 = t572 - t575 - t576;
+  const double t578 = 2.33 * t289;
+  const double t579 = t577 - t578;
+  const double t580 = s_q3 * t579;
+  const double t581 = 2.33 * t231;
+  const double t582 = t239 * t243;
+  const double t583 = t267 + t582;
+  const double t584 = 0.061745 * t583;
+  const double t585 = 0.5644425 * t278;
+  const double t586 = t584 + t563 - t585;
+  const double t587 = t581 + t586;
+  const double t588 = t587 * c_q3;
+  const double t589 = t580 + t588;
+  const double t590 = 0.425 * t589;
+  const double t591 = t570 + t590;
+  const double t592 = 0.202178977 * t208;
+  const double t593 = t210 * t213;
+  const double t594 = t207 * t534;
+  const double t595 = t539 - t591 - t592 - t593 + t594;
+  H[0] = -t107;
+  H[1] = t139;
+  H[6] = t139;
+  H[2] = t141;
+  H[12] = t141;
+  H[3] = -t148;
+  H[18] = -t148;
+  H[4] = -t164;
+  H[24] = -t164;
+  H[5] = -t176;
+  H[30] = -t176;
+  H[7] = t187;
+  H[8] = t188;
+  H[13] = t188;
+  H[9] = -t195;
+  H[19] = -t195;
+  H[10] = t205;
+  H[25] = t205;
+  H[11] = t206;
+  H[31] = t206;
+  H[14] = t185;
+  H[15] = t194;
+  H[20] = t194;
+  H[16] = t199;
+  H[26] = t199;
+  H[17] = t206;
+  H[32] = t206;
+  H[21] = t183;
+  H[22] = t198;
+  H[27] = t198;
+  H[23] = t206;
+  H[33] = t206;
+  H[28] = t27;
+  H[29] = 0.0;
+  H[34] = 0.0;
+  H[35] = 0.000132117;
+  h[0] = t538;
+  h[1] = -t595;
+  h[2] = t570;
+  h[3] = t547;
+  h[4] = -t379;
+  h[5] = -t468;
+}
+
+// nonlinear_effects: see the header.
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& /*p*/) {
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double c_q3 = std::cos(q[2]);
+  const double s_q3 = std::sin(q[2]);
+  const double c_q4 = std::cos(q[3]);
+  const double s_q4 = std::sin(q[3]);
+  const double c_q5 = std::cos(q[4]);
+  const double s_q5 = std::sin(q[4]);
+  const double c_q6 = std::cos(q[5]);
+  const double s_q6 = std::sin(q[5]);
+  const double t0 = 9.81 * s_q2;
+  const double t1 = 0.95143048 * t0;
+  const double t2 = qd[0] * c_q2;
+  const double t3 = qd[0] * s_q2;
+  const double t4 = t2 * t3;
+  const double t5 = 17.0 * t4;
+  const double t6 = 9.81 * c_q2;
+  const double t7 = 40.0 * t6;
+  const double t8 = t5 - t7;
+  const double t9 = 0.025 * t8 * c_q3;
+  const double t10 = t2 * t2;
+  const double t11 = qd[1] * qd[1];
+  const double t12 = t10 + t11;
+  const double t13 = 17.0 * t12;
+  const double t14 = 40.0 * t0;
+  const double t15 = t13 + t14;
+  const double t16 = 0.025 * t15 * s_q3;
+  const double t17 = t9 + t16;
+  const double t18 = 0.061745 * t17;
+  const double t19 = t2 * qd[1];
+  const double t20 = t19 * c_q3;
+  const double t21 = s_q3 * t3;
+  const double t22 = t2 * c_q3;
+  const double t23 = t21 - t22;
+  const double t24 = t23 * qd[2];
+  const double t25 = qd[1] * t3;
+  const double t26 = s_q3 * t25;
+  const double t27 = t20 - t24 - t26;
+  const double t28 = 0.0058302425 * t27;
+  const double t29 = t3 * c_q3;
+  const double t30 = t2 * s_q3;
+  const double t31 = t29 + t30;
+  const double t32 = 0.01495772625 * t31;
+  const double t33 = qd[1] + qd[2];
+  const double t34 = 0.168707695625 * t33;
+  const double t35 = t32 + t34;
+  const double t36 = t23 * t35;
+  const double t37 = 0.170343938125 * t23;
+  const double t38 = t33 * t37;
+  const double t39 = c_q4 * t31;
+  const double t40 = t23 * s_q4;
+  const double t41 = t39 - t40;
+  const double t42 = 0.0169331510639 * t41;
+  const double t43 = t33 + qd[3];
+  const double t44 = t42 * t43;
+  const double t45 = s_q5 * t41;
+  const double t46 = t43 * c_q5;
+  const double t47 = t45 - t46;
+  const double t48 = t47 - qd[5];
+  const double t49 = s_q5 * t43;
+  const double t50 = t41 * c_q5;
+  const double t51 = t49 + t50;
+  const double t52 = t51 * s_q6;
+  const double t53 = s_q4 * t31;
+  const double t54 = t23 * c_q4;
+  const double t55 = t53 + t54;
+  const double t56 = qd[4] + t55;
+  const double t57 = c_q6 * t56;
+  const double t58 = t52 + t57;
+  const double t59 = 0.0013218035474399 * t58;
+  const double t60 = t48 * t59;
+  const double t61 = t43 * t41;
+  const double t62 = s_q4 * t27;
+  const double t63 = t25 * c_q3;
+  const double t64 = s_q3 * t19;
+  const double t65 = qd[2] * t31;
+  const double t66 = t63 + t64 + t65;
+  const double t67 = c_q4 * t66;
+  const double t68 = t41 * qd[3];
+  const double t69 = t62 + t67 + t68;
+  const double t70 = t61 - t69;
+  const double t71 = 2183.0 * t70;
+  const double t72 = t23 * t23;
+  const double t73 = t33 * t33;
+  const double t74 = t72 + t73;
+  const double t75 = 1569.0 * t74;
+  const double t76 = 0.025 * t8 * s_q3;
+  const double t77 = 0.025 * t15 * c_q3;
+  const double t78 = t76 - t77;
+  const double t79 = 4000.0 * t78;
+  const double t80 = t75 - t79;
+  const double t81 = 0.00025 * t80 * c_q4;
+  const double t82 = 4000.0 * t17;
+  const double t83 = t23 * t31;
+  const double t84 = 1569.0 * t83;
+  const double t85 = t82 - t84;
+  const double t86 = 0.00025 * s_q4 * t85;
+  const double t87 = t81 - t86;
+  const double t88 = 20000.0 * t87;
+  const double t89 = t71 + t88;
+  const double t90 = 5e-05 * t89 * c_q5;
+  const double t91 = t25 + t25;
+  const double t92 = 0.425 * t91;
+  const double t93 = t31 * t33;
+  const double t94 = t66 + t93;
+  const double t95 = 0.39225 * t94;
+  const double t96 = t92 + t95;
+  const double t97 = 20000.0 * t96;
+  const double t98 = t41 * t41;
+  const double t99 = t55 * t55;
+  const double t100 = t98 + t99;
+  const double t101 = 2183.0 * t100;
+  const double t102 = t97 + t101;
+  const double t103 = 5e-05 * t102 * s_q5;
+  const double t104 = t90 - t103;
+  const double t105 = 20000.0 * t104;
+  const double t106 = t51 * t56;
+  const double t107 = c_q4 * t27;
+  const double t108 = s_q4 * t66;
+  const double t109 = t55 * qd[3];
+  const double t110 = t107 - t108 - t109;
+  const double t111 = s_q5 * t110;
+  const double t112 = t51 * qd[4];
+  const double t113 = t111 + t112;
+  const double t114 = t106 - t113;
+  const double t115 = 1893.0 * t114;
+  const double t116 = t105 + t115;
+  const double t117 = 5e-05 * s_q6 * t116;
+  const double t118 = t43 * t55;
+  const double t119 = t118 + t110;
+  const double t120 = 0.10915 * t119;
+  const double t121 = 0.00025 * s_q4 * t80;
+  const double t122 = 0.00025 * c_q4 * t85;
+  const double t123 = t121 + t122;
+  const double t124 = t120 + t123;
+  const double t125 = 20000.0 * t124;
+  const double t126 = t51 * t51;
+  const double t127 = t47 * t47;
+  const double t128 = t126 + t127;
+  const double t129 = 1893.0 * t128;
+  const double t130 = t125 - t129;
+  const double t131 = 5e-05 * c_q6 * t130;
+  const double t132 = t117 + t131;
+  const double t133 = 0.0152463939 * t132;
+  const double t134 = 0.000132117 * t48;
+  const double t135 = t58 * t134;
+  const double t136 = t47 * qd[4];
+  const double t137 = t110 * c_q5;
+  const double t138 = t136 - t137;
+  const double t139 = c_q6 * t138;
+  const double t140 = qd[5] * t58;
+  const double t141 = s_q6 * t69;
+  const double t142 = t139 + t140 + t141;
+  const double t143 = 0.0013218035474399 * t142;
+  const double t144 = t60 - t133 - t135 + t143;
+  const double t145 = t144 * s_q6;
+  const double t146 = s_q6 * t56;
+  const double t147 = c_q6 * t51;
+  const double t148 = t146 - t147;
+  const double t149 = 0.0013218035474399 * t148;
+  const double t150 = t48 * t149;
+  const double t151 = c_q6 * t69;
+  const double t152 = qd[5] * t148;
+  const double t153 = t138 * s_q6;
+  const double t154 = t151 - t152 - t153;
+  const double t155 = 0.0013218035474399 * t154;
+  const double t156 = t148 * t134;
+  const double t157 = 5e-05 * s_q6 * t130;
+  const double t158 = 5e-05 * c_q6 * t116;
+  const double t159 = t157 - t158;
+  const double t160 = 0.0152463939 * t159;
+  const double t161 = t150 - t155 - t156 - t160;
+  const double t162 = c_q6 * t161;
+  const double t163 = t145 - t162;
+  const double t164 = 0.0028853676364 * t69;
+  const double t165 = 0.001849429011 * t113;
+  const double t166 = 0.0133945159639 * t51;
+  const double t167 = t166 * t47;
+  const double t168 = 0.01991846 * t104;
+  const double t169 = 0.0127033483275 * t47;
+  const double t170 = 0.001849429011 * t56;
+  const double t171 = t169 + t170;
+  const double t172 = t51 * t171;
+  const double t173 = t163 + t164 + t165 + t167 - t168 - t172;
+  const double t174 = t47 * t56;
+  const double t175 = t174 - t138;
+  const double t176 = 0.11318415 * t175;
+  const double t177 = t148 * t148;
+  const double t178 = t58 * t58;
+  const double t179 = t177 + t178;
+  const double t180 = 0.0152463939 * t179;
+  const double t181 = 5e-05 * s_q5 * t89;
+  const double t182 = 5e-05 * t102 * c_q5;
+  const double t183 = t181 + t182;
+  const double t184 = 0.09465 * t175;
+  const double t185 = t183 + t184;
+  const double t186 = 0.1879 * t185;
+  const double t187 = t180 + t186;
+  const double t188 = t56 * t56;
+  const double t189 = t126 + t188;
+  const double t190 = 0.01991846 * t189;
+  const double t191 = t176 + t187 + t190;
+  const double t192 = 1.219 * t183;
+  const double t193 = t191 + t192;
+  const double t194 = s_q5 * t193;
+  const double t195 = 1.219 * t104;
+  const double t196 = 0.11318415 * t114;
+  const double t197 = t51 * t47;
+  const double t198 = t197 + t69;
+  const double t199 = 0.01991846 * t198;
+  const double t200 = t48 * t58;
+  const double t201 = t142 + t200;
+  const double t202 = 0.0152463939 * t201;
+  const double t203 = 0.1879 * t132;
+  const double t204 = t202 - t203;
+  const double t205 = t204 * s_q6;
+  const double t206 = t48 * t148;
+  const double t207 = t154 - t206;
+  const double t208 = 0.0152463939 * t207;
+  const double t209 = 0.1879 * t159;
+  const double t210 = t208 + t209;
+  const double t211 = c_q6 * t210;
+  const double t212 = t205 + t211;
+  const double t213 = t196 - t199 - t212;
+  const double t214 = t195 + t213;
+  const double t215 = t214 * c_q5;
+  const double t216 = t194 + t215;
+  const double t217 = 0.10915 * t216;
+  const double t218 = t173 - t217;
+  const double t219 = 0.13085965 * t87;
+  const double t220 = 0.002138246681 * t55;
+  const double t221 = 0.0028853676364 * t43;
+  const double t222 = t220 - t221;
+  const double t223 = t41 * t222;
+  const double t224 = 0.0162419834275 * t69;
+  const double t225 = t44 - t218 + t219 + t223 - t224;
+  const double t226 = s_q4 * t225;
+  const double t227 = 0.0169331510639 * t110;
+  const double t228 = 0.13085965 * t123;
+  const double t229 = t222 * t55;
+  const double t230 = 0.01991846 * t96;
+  const double t231 = 0.000132117 * t113;
+  const double t232 = t59 * t148;
+  const double t233 = t58 * t149;
+  const double t234 = t231 - t232 + t233;
+  const double t235 = 0.09465 * t212;
+  const double t236 = t234 + t235;
+  const double t237 = 0.001849429011 * t69;
+  const double t238 = t166 * t56;
+  const double t239 = 0.11318415 * t104;
+  const double t240 = 0.001849429011 * t47;
+  const double t241 = 0.0028853676364 * t56;
+  const double t242 = t240 + t241;
+  const double t243 = t51 * t242;
+  const double t244 = 0.0127033483275 * t113;
+  const double t245 = t236 + t237 - t238 - t239 + t243 + t244;
+  const double t246 = s_q5 * t245;
+  const double t247 = 1.219 * t124;
+  const double t248 = t174 + t138;
+  const double t249 = 0.01991846 * t248;
+  const double t250 = 0.11318415 * t128;
+  const double t251 = t210 * s_q6;
+  const double t252 = c_q6 * t204;
+  const double t253 = t251 - t252;
+  const double t254 = t249 + t250 - t253;
+  const double t255 = t247 - t254;
+  const double t256 = 0.10915 * t255;
+  const double t257 = 0.0133945159639 * t138;
+  const double t258 = t47 * t242;
+  const double t259 = 0.01991846 * t124;
+  const double t260 = 0.09465 * t187;
+  const double t261 = c_q6 * t144;
+  const double t262 = s_q6 * t161;
+  const double t263 = t260 - t261 - t262;
+  const double t264 = t56 * t171;
+  const double t265 = 0.11318415 * t183;
+  const double t266 = t257 + t258 - t259 - t263 - t264 - t265;
+  const double t267 = t266 * c_q5;
+  const double t268 = t246 + t256 - t267;
+  const double t269 = 0.0162419834275 * t55;
+  const double t270 = 0.002138246681 * t43;
+  const double t271 = t269 - t270;
+  const double t272 = t43 * t271;
+  const double t273 = t227 + t228 + t229 + t230 + t268 + t272;
+  const double t274 = c_q4 * t273;
+  const double t275 = t226 - t274;
+  const double t276 = t18 + t28 - t36 + t38 - t275;
+  const double t277 = s_q3 * t276;
+  const double t278 = 1.219 * t96;
+  const double t279 = 0.13085965 * t100;
+  const double t280 = t118 - t110;
+  const double t281 = 0.01991846 * t280;
+  const double t282 = t193 * c_q5;
+  const double t283 = s_q5 * t214;
+  const double t284 = t282 - t283;
+  const double t285 = t279 - t281 + t284;
+  const double t286 = t278 + t285;
+  const double t287 = t31 * t31;
+  const double t288 = t72 + t287;
+  const double t289 = 0.061745 * t288;
+  const double t290 = 0.5644425 * t94;
+  const double t291 = t286 + t289 + t290;
+  const double t292 = 2.33 * t92;
+  const double t293 = t291 + t292;
+  const double t294 = 0.425 * t293;
+  const double t295 = 0.5644425 * t92;
+  const double t296 = t35 * t31;
+  const double t297 = 0.061745 * t78;
+  const double t298 = s_q4 * t273;
+  const double t299 = c_q4 * t225;
+  const double t300 = 0.39225 * t286;
+  const double t301 = t298 + t299 - t300;
+  const double t302 = 0.01495772625 * t33;
+  const double t303 = 0.0058302425 * t31;
+  const double t304 = t302 + t303;
+  const double t305 = t304 * t33;
+  const double t306 = 0.170343938125 * t66;
+  const double t307 = t295 + t296 + t297 - t301 - t305 + t306;
+  const double t308 = t307 * c_q3;
+  const double t309 = t277 - t294 - t308;
+  const double t310 = 0.6207365654628 * t25;
+  const double t311 = 0.51288240625 * qd[1];
+  const double t312 = 0.202178977 * t3;
+  const double t313 = t311 + t312;
+  const double t314 = t3 * t313;
+  const double t315 = 0.1229615592128 * t3;
+  const double t316 = 0.202178977 * qd[1];
+  const double t317 = t315 + t316;
+  const double t318 = qd[1] * t317;
+  const double t319 = t1 + t309 - t310 - t314 + t318;
+  const double t320 = c_q2 * t319;
+  const double t321 = s_q3 * t307;
+  const double t322 = t276 * c_q3;
+  const double t323 = t321 + t322;
+  const double t324 = 0.1229615592128 * t19;
+  const double t325 = 0.6207365654628 * t2;
+  const double t326 = t325 * qd[1];
+  const double t327 = t2 * t313;
+  const double t328 = 0.95143048 * t6;
+  const double t329 = t323 + t324 - t326 + t327 - t328;
+  const double t330 = s_q2 * t329;
+  const double t331 = t320 + t330;
+  const double t332 = t23 * t33;
+  const double t333 = t27 + t332;
+  const double t334 = 0.061745 * t333;
+  const double t335 = 0.5644425 * t83;
+  const double t336 = 0.13085965 * t119;
+  const double t337 = t43 * t43;
+  const double t338 = t337 + t98;
+  const double t339 = 0.01991846 * t338;
+  const double t340 = t255 + t336 - t339;
+  const double t341 = 1.219 * t123;
+  const double t342 = t340 + t341;
+  const double t343 = c_q4 * t342;
+  const double t344 = 0.13085965 * t70;
+  const double t345 = t41 * t55;
+  const double t346 = 0.01991846 * t345;
+  const double t347 = t344 + t346 + t216;
+  const double t348 = 1.219 * t87;
+  const double t349 = t347 + t348;
+  const double t350 = t349 * s_q4;
+  const double t351 = t343 - t350;
+  const double t352 = t334 - t335 + t351;
+  const double t353 = 2.33 * t17;
+  const double t354 = t352 + t353;
+  const double t355 = t354 * c_q3;
+  const double t356 = t66 - t93;
+  const double t357 = 0.061745 * t356;
+  const double t358 = 0.5644425 * t74;
+  const double t359 = t349 * c_q4;
+  const double t360 = s_q4 * t342;
+  const double t361 = t359 + t360;
+  const double t362 = t357 - t358 - t361;
+  const double t363 = 2.33 * t78;
+  const double t364 = t362 + t363;
+  const double t365 = s_q3 * t364;
+  const double t366 = t355 + t365;
+  const double t367 = 0.425 * t366;
+  const double t368 = 0.39225 * t351;
+  const double t369 = 0.002138246681 * t69;
+  const double t370 = t245 * c_q5;
+  const double t371 = s_q5 * t266;
+  const double t372 = t370 + t371;
+  const double t373 = t42 * t55;
+  const double t374 = 0.01991846 * t87;
+  const double t375 = t271 * t41;
+  const double t376 = t369 + t372 - t373 - t374 + t375;
+  const double t377 = t368 - t376;
+  const double t378 = 0.01495772625 * t27;
+  const double t379 = t23 * t304;
+  const double t380 = 0.5644425 * t17;
+  const double t381 = t31 * t37;
+  const double t382 = t377 + t378 + t379 + t380 - t381;
+  const double t383 = t367 + t382;
+  const double t384 = 1.7835125 * t6;
+  const double t385 = 0.202178977 * t19;
+  const double t386 = t325 * t3;
+  const double t387 = t2 * t317;
+  const double t388 = t383 - t384 + t385 + t386 - t387;
+  h[0] = t331;
+  h[1] = t388;
+  h[2] = t382;
+  h[3] = -t376;
+  h[4] = t173;
+  h[5] = -t234;
+}
+
 // inverse_dynamics: see the header.
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& /*p*/) {
   const double c_q2 = std::cos(q[1]);
@@ -3275,10 +3694,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];
   if (!ldlt_factor<dof>(H)) {
     for (int i = 0; i < dof; ++i) qdd[i] = 0.0;
@@ -3578,10 +3994,7 @@ void link_origins(const double* q, double* origins, const Parameters& /*p*/) {
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3589,10 +4002,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3606,10 +4016,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3617,10 +4024,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3634,10 +4038,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3645,10 +4046,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3662,10 +4060,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3673,10 +4068,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3690,10 +4082,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(0, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3701,10 +4090,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(0, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3718,10 +4104,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3729,10 +4112,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3746,10 +4126,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3757,10 +4134,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3774,10 +4148,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3785,10 +4156,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3802,10 +4170,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3813,10 +4178,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3830,10 +4192,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(1, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3841,10 +4200,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(1, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3858,10 +4214,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3869,10 +4222,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3886,10 +4236,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3897,10 +4244,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3914,10 +4258,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3925,10 +4266,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3942,10 +4280,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3953,10 +4288,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3970,10 +4302,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(2, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -3981,10 +4310,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(2, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -3998,10 +4324,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4009,10 +4332,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4026,10 +4346,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4037,10 +4354,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4054,10 +4368,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4065,10 +4376,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4082,10 +4390,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 4, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4093,10 +4398,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 4, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4110,10 +4412,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(3, 5, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4121,10 +4420,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(3, 5, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4138,10 +4434,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4149,10 +4442,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4166,10 +4456,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4177,10 +4464,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4194,10 +4478,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4205,10 +4486,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4222,10 +4500,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(4, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4233,10 +4508,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(4, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4250,10 +4522,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 0, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4261,10 +4530,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 0, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4278,10 +4544,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 1, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4289,10 +4552,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 1, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4306,10 +4566,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 2, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4317,10 +4574,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 2, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 
@@ -4334,10 +4588,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return reduce_failed_joint(5, 3, H, h, singular_threshold, H_reduced, C_reduced);
 }
 
@@ -4345,10 +4596,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p, double singular_threshold) {
   double H[dof * dof];
   double h[dof];
-  inertia_and_bias(q, qd, H, h, p);
-  double f[dof];
-  gravity(q, f, p);
-  for (int i = 0; i < dof; ++i) h[i] += f[i];
+  dynamics(q, qd, H, h, p);
   return failure_recovery_law(5, 3, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);
 }
 

@@ -29,6 +29,12 @@ inline double kinetic_energy(const Eigen::Matrix<double, 6, 1>& q, const Eigen::
 inline void momentum(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, Eigen::Matrix<double, 6, 1>& momentum_vector, const Parameters& p = Parameters{}) {
   return momentum(q.data(), qd.data(), momentum_vector.data(), p);
 }
+inline void dynamics(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, Eigen::Matrix<double, 6, 6, Eigen::RowMajor>& H, Eigen::Matrix<double, 6, 1>& h, const Parameters& p = Parameters{}) {
+  return dynamics(q.data(), qd.data(), H.data(), h.data(), p);
+}
+inline void nonlinear_effects(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, Eigen::Matrix<double, 6, 1>& h, const Parameters& p = Parameters{}) {
+  return nonlinear_effects(q.data(), qd.data(), h.data(), p);
+}
 inline void inverse_dynamics(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, const Eigen::Matrix<double, 6, 1>& qdd, Eigen::Matrix<double, 6, 1>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);
 }

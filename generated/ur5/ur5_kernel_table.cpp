@@ -18,6 +18,8 @@ void table_coriolis_matrix(const double* q, const double* qd, double* C, const d
 void table_gravity(const double* q, double* g, const double* p) { gravity(q, g, parameters_from(p)); }
 double table_potential_energy(const double* q, const double* p) { return potential_energy(q, parameters_from(p)); }
 void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const double* p) { inverse_dynamics(q, qd, qdd, tau, parameters_from(p)); }
+void table_dynamics(const double* q, const double* qd, double* H, double* h, const double* p) { dynamics(q, qd, H, h, parameters_from(p)); }
+void table_nonlinear_effects(const double* q, const double* qd, double* h, const double* p) { nonlinear_effects(q, qd, h, parameters_from(p)); }
 runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const double* p) { return forward_dynamics(q, qd, tau, qdd, parameters_from(p)) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
 double table_kinetic_energy(const double* q, const double* qd, const double* p) { return kinetic_energy(q, qd, parameters_from(p)); }
 void table_end_effector(const double* q, double* x, const double* p) { end_effector(q, x, parameters_from(p)); }
@@ -97,6 +99,8 @@ const runtime::KernelTable& kernel_table() {
     t.gravity = &table_gravity;
     t.potential_energy = &table_potential_energy;
     t.inverse_dynamics = &table_inverse_dynamics;
+    t.dynamics = &table_dynamics;
+    t.nonlinear_effects = &table_nonlinear_effects;
     t.forward_dynamics = &table_forward_dynamics;
     t.kinetic_energy = &table_kinetic_energy;
     t.end_effector = &table_end_effector;

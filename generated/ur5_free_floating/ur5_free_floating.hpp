@@ -105,6 +105,21 @@ void generalized_jacobian(const double* q, double* J, const Parameters& p = Para
 // Operations: 77 mul, 32 add, 0 div, 10 calls
 void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Parameters{});
 
+// H(q) and h = C(q, qd) qd at one state (tau = H qdd + h).
+//   q [6]: coordinates
+//   qd [6]: rates
+//   H [6 x 6]: H(q), symmetric
+//   h [6]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 963 mul, 757 add, 3 div, 12 calls
+void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
+
+// h = C(q, qd) qd (the inverse dynamics at qdd = 0).
+//   q [6]: coordinates
+//   qd [6]: rates
+//   h [6]: C(q, qd) qd (+ g + spring + damping forces)
+// Operations: 789 mul, 582 add, 3 div, 12 calls
+void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p = Parameters{});
+
 // Generalized forces tau = H*(q) qdd + C*(q, qd) qd of the free-floating system (zero momentum).
 //   q [6]: coordinates
 //   qd [6]: rates
@@ -167,6 +182,12 @@ inline void generalized_jacobian(const std::array<double, 6>& q, std::array<doub
 }
 inline void base_cm_from_system_cm(const std::array<double, 6>& q, std::array<double, 3>& r, const Parameters& p = Parameters{}) {
   return base_cm_from_system_cm(q.data(), r.data(), p);
+}
+inline void dynamics(const std::array<double, 6>& q, const std::array<double, 6>& qd, std::array<double, 36>& H, std::array<double, 6>& h, const Parameters& p = Parameters{}) {
+  return dynamics(q.data(), qd.data(), H.data(), h.data(), p);
+}
+inline void nonlinear_effects(const std::array<double, 6>& q, const std::array<double, 6>& qd, std::array<double, 6>& h, const Parameters& p = Parameters{}) {
+  return nonlinear_effects(q.data(), qd.data(), h.data(), p);
 }
 inline void inverse_dynamics(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& qdd, std::array<double, 6>& tau, const Parameters& p = Parameters{}) {
   return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);

@@ -42,8 +42,9 @@ Vector FeedbackLinearizationController::initial_state(const Vector& q0, const Ve
 
 std::optional<FeedbackLinearizationController::Decoupling> FeedbackLinearizationController::decoupling(
     const Vector& q, const Vector& qd) const {
-  const Matrix H = model_.mass_matrix(q);
-  const Vector h = model_.bias(q, qd) + model_.joint_forces(q, qd);
+  Matrix H;
+  Vector h;  // C qd + g + spring + damping forces
+  model_.dynamics(q, qd, H, h);
   const Matrix Hqq = H.block(first_link_, first_link_, links_, links_);
   const Matrix Hqm = H.block(first_link_, first_motor_, links_, links_);
   const Matrix Hmm = H.block(first_motor_, first_motor_, links_, links_);

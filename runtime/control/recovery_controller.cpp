@@ -47,7 +47,9 @@ ControlResult RecoveryController::compute(double, const Vector& q, const Vector&
     return status == KernelStatus::ok ? ControlResult::success() : singular_result(q);
   }
   const int i = gains_.failed_joint, j = gains_.sacrificed_joint;
-  const Matrix H = model_.mass_matrix(q);
+  Matrix H;
+  Vector bg;  // C qd + g
+  model_.dynamics(q, qd, H, bg);
   if (recovery_law_singular(H(i, j), H(i, i), H(j, j), gains_.singular_threshold)) return singular_result(q);
   const auto nz = static_cast<Eigen::Index>(z_.size());
   Vector z_error(nz), z_rate(nz);
@@ -57,7 +59,6 @@ ControlResult RecoveryController::compute(double, const Vector& q, const Vector&
   }
   // Commanded z acceleration (eq. 12 makes the closed loop exactly this).
   const Vector zdd = gains_.kp.cwiseProduct(z_error) - gains_.kd.cwiseProduct(z_rate);
-  const Vector bg = model_.bias(q, qd) + model_.gravity(q);  // C qd + g
   const double hij = H(i, j);
   tau = Vector::Zero(model_.dof());
   for (std::size_t rr = 0; rr < rows_.size(); ++rr) {

@@ -90,6 +90,24 @@ Vector RobotModel::gravity(const Vector& q) const {
   return g;
 }
 
+void RobotModel::dynamics(const Vector& q, const Vector& qd, Matrix& H, Vector& h) const {
+  H.resize(dof(), dof());
+  h.resize(dof());
+  if (table_->dynamics) {
+    table_->dynamics(q.data(), qd.data(), H.data(), h.data(), parameter_data());
+    return;
+  }
+  H = mass_matrix(q);
+  h = bias(q, qd) + joint_forces(q, qd);
+}
+
+Vector RobotModel::nonlinear_effects(const Vector& q, const Vector& qd) const {
+  if (!table_->nonlinear_effects) return bias(q, qd) + joint_forces(q, qd);
+  Vector h(dof());
+  table_->nonlinear_effects(q.data(), qd.data(), h.data(), parameter_data());
+  return h;
+}
+
 std::optional<Vector> RobotModel::forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const {
   Vector qdd(dof());
   if (table_->forward_dynamics) {
@@ -98,9 +116,12 @@ std::optional<Vector> RobotModel::forward_dynamics(const Vector& q, const Vector
   }
   // H is symmetric positive definite for any physical configuration: Cholesky (LLT) both
   // solves and detects the loss of definiteness.
-  Eigen::LLT<Matrix> llt(mass_matrix(q));
+  Matrix H;
+  Vector h;
+  dynamics(q, qd, H, h);
+  Eigen::LLT<Matrix> llt(H);
   if (llt.info() != Eigen::Success) return std::nullopt;
-  qdd = llt.solve(tau - bias(q, qd) - joint_forces(q, qd));
+  qdd = llt.solve(tau - h);
   return qdd;
 }
 

@@ -62,6 +62,11 @@ class RobotModel {
   Vector bias(const Vector& q, const Vector& qd) const;           // C(q, qd) qd
   Vector gravity(const Vector& q) const;                          // zero without gravity
   bool has_gravity() const { return table_->gravity != nullptr; }
+  // H and h = C qd + joint_forces at one state (tau = H qdd + h, eq. 1): the fused kernel (one
+  // trigonometric pass) when the table has it.
+  void dynamics(const Vector& q, const Vector& qd, Matrix& H, Vector& h) const;
+  // h = C qd + joint_forces, the inverse dynamics at qdd = 0.
+  Vector nonlinear_effects(const Vector& q, const Vector& qd) const;
   // qdd = H^-1 (tau - b - g); nullopt when H is singular (not numerically positive definite).
   std::optional<Vector> forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const;
   double kinetic_energy(const Vector& q, const Vector& qd) const;

@@ -1,6 +1,7 @@
 // Dynamics of a fixed base (or a floating base in quasi-velocities), H qdd + C qd (+ g) = tau
 // (paper 1 eq. 1), through the robot's formulation; and, for every base, inverse dynamics and
-// forward dynamics by an emitted L D L^T of H.
+// forward dynamics by an emitted L D L^T of H, all from the fused `dynamics` kernel (H and
+// h = C qd + forces at one state).
 #include "generator/codegen/kernels/families.hpp"
 #include "generator/codegen/numeric_blocks.hpp"
 
@@ -15,29 +16,53 @@ void build_fixed_base_dynamics(Formulation& formulation) {
   formulation.momentum();
 }
 
-void build_inverse_and_forward_dynamics(KernelContext& c, Formulation& formulation) {
-  const OperationCount dynamics = c.find("inertia_and_bias").count;
+namespace {
+
+// The fused kernels (one state, one trigonometric pass where the formulation has a single
+// program for them; else the one-program H and C qd plus the force kernels).
+void build_fused_dynamics(KernelContext& c, Formulation& formulation) {
   OperationCount extra;
   const std::string extra_text = c.add_extra_forces("h", extra);
+  const std::string force_doc = c.has_extra_forces() ? " (+ g + spring + damping forces)" : "";
+  if (!formulation.dynamics()) {
+    KernelSpec k = c.spec("dynamics", "H(q) and h = C(q, qd) qd" + force_doc + " at one state (tau = H qdd + h).");
+    k.body = "  inertia_and_bias(q, qd, H, h, p);\n" + extra_text;
+    k.count = c.find("inertia_and_bias").count + extra;
+    c.result.kernels.push_back(k);
+  }
+  if (!formulation.nonlinear_effects()) {
+    KernelSpec k = c.spec("nonlinear_effects", "h = C(q, qd) qd" + force_doc + " (the inverse dynamics at qdd = 0).");
+    k.body = "  bias(q, qd, h, p);\n" + extra_text;
+    k.count = c.find("bias").count + extra;
+    c.result.kernels.push_back(k);
+  }
+}
+
+}  // namespace
+
+void build_inverse_and_forward_dynamics(KernelContext& c, Formulation& formulation) {
+  build_fused_dynamics(c, formulation);
+  const OperationCount dynamics = c.find("dynamics").count;
+  const std::string dynamics_call = "  double H[dof * dof];\n  double h[dof];\n  dynamics(q, qd, H, h, p);\n";
   const std::string force_doc = c.has_extra_forces() ? " (+ g + spring + damping forces)" : "";
   const bool own = c.result.free_floating ? formulation.free_floating_inverse_dynamics() : formulation.inverse_dynamics();
   if (!own) {
     KernelSpec k = c.spec("inverse_dynamics", "Generalized forces tau = H(q) qdd + C(q, qd) qd" + force_doc + ".");
-    k.body = "  double H[dof * dof];\n  double h[dof];\n  inertia_and_bias(q, qd, H, h, p);\n" + extra_text +
+    k.body = dynamics_call +
              "  for (int i = 0; i < dof; ++i) {\n    double t = h[i];\n"
              "    for (int j = 0; j < dof; ++j) t += H[i * dof + j] * qdd[j];\n    tau[i] = t;\n  }\n";
-    k.count = dynamics + extra + matrix_vector_count(c.n, c.n);
+    k.count = dynamics + matrix_vector_count(c.n, c.n);
     c.result.kernels.push_back(k);
   }
   KernelSpec k = c.spec("forward_dynamics",
                         "Accelerations qdd = H^-1 (tau - C qd" + std::string(c.has_extra_forces() ? " - forces" : "") +
                             ") by an emitted L D L^T of H (no heap). Status::singular (qdd = 0) when H is not "
                             "positive definite numerically.");
-  k.body = "  double H[dof * dof];\n  double h[dof];\n  inertia_and_bias(q, qd, H, h, p);\n" + extra_text +
+  k.body = dynamics_call +
            "  for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];\n"
            "  if (!ldlt_factor<dof>(H)) {\n    for (int i = 0; i < dof; ++i) qdd[i] = 0.0;\n"
            "    return Status::singular;\n  }\n  ldlt_solve<dof>(H, qdd);\n  return Status::ok;\n";
-  k.count = dynamics + extra + ldlt_factor_count(c.n) + ldlt_solve_count(c.n);
+  k.count = dynamics + ldlt_factor_count(c.n) + ldlt_solve_count(c.n);
   k.count.additions += c.n;
   c.result.kernels.push_back(k);
 }

@@ -16,16 +16,15 @@ using namespace GiNaC;
 
 namespace {
 
-void recovery_kernels(KernelContext& c, const FailurePair& pair, const OperationCount& forces,
-                      const std::string& forces_text) {
+void recovery_kernels(KernelContext& c, const FailurePair& pair) {
   const int n = c.n, m = n - 1;
   std::string z_names, rows;
   for (int k = 0; k < n; ++k) {
     if (k != pair.sacrificed) z_names += (z_names.empty() ? "" : ", ") + c.d.coordinates[k].name;
     if (k != pair.failed) rows += (rows.empty() ? "" : ", ") + c.d.coordinates[k].name;
   }
-  const OperationCount dynamics = c.find("inertia_and_bias").count;
-  const std::string dynamics_call = "  double H[dof * dof];\n  double h[dof];\n  inertia_and_bias(q, qd, H, h, p);\n";
+  const OperationCount dynamics = c.find("dynamics").count;  // H and h = C qd + forces
+  const std::string dynamics_call = "  double H[dof * dof];\n  double h[dof];\n  dynamics(q, qd, H, h, p);\n";
   KernelSpec reduced = c.pair_spec(
       "reduced_dynamics", pair,
       fmt::format("Reduced dynamics H~ zdd + C~ = tau~ (paper 1 eqs. 9-11) with joint {0} failed (tau = 0) and {1} "
@@ -33,10 +32,10 @@ void recovery_kernels(KernelContext& c, const FailurePair& pair, const Operation
                   "C~_r = h_r - h_r{1} h_{0} / h_{0}{1}, h = C qd + forces. Status::singular (zeros) when |h_{0}{1}| < "
                   "singular_threshold sqrt(|h_{0}{0} h_{1}{1}|).",
                   pair.failed_name, pair.sacrificed_name, z_names, rows));
-  reduced.body = dynamics_call + forces_text +
+  reduced.body = dynamics_call +
                  fmt::format("  return reduce_failed_joint({}, {}, H, h, singular_threshold, H_reduced, C_reduced);\n",
                              pair.failed, pair.sacrificed);
-  reduced.count = dynamics + forces;
+  reduced.count = dynamics;
   reduced.count.divisions += m;
   reduced.count.multiplications += m * m + m + 2;  // + the relative singular test
   reduced.count.function_calls += 1;
@@ -50,10 +49,10 @@ void recovery_kernels(KernelContext& c, const FailurePair& pair, const Operation
                   "zdd = Kp (z_des - z) - Kd zdot; q_{0} converges when the inertia does not depend on {0} (eq. 16). "
                   "Status::singular and tau = 0 when |h_{0}{1}| < singular_threshold sqrt(|h_{0}{0} h_{1}{1}|).",
                   pair.failed_name, pair.sacrificed_name, z_names, pair.failed));
-  torque.body = dynamics_call + forces_text +
+  torque.body = dynamics_call +
                 fmt::format("  return failure_recovery_law({}, {}, q, qd, H, h, z_des, kp, kd, singular_threshold, tau);\n",
                             pair.failed, pair.sacrificed);
-  torque.count = dynamics + forces + failure_recovery_law_count(n);
+  torque.count = dynamics + failure_recovery_law_count(n);
   c.result.kernels.push_back(torque);
 
   KernelSpec pd = c.pair_spec(
@@ -75,9 +74,7 @@ void build_failure_recovery(KernelContext& c) {
   c.result.failure_pairs = coupled_pairs(c.d);
   if (c.result.failure_pairs.empty()) return;
   c.result.support_sources.push_back(failure_recovery_source());
-  OperationCount forces;
-  const std::string forces_text = c.add_extra_forces("h", forces);
-  for (const FailurePair& pair : c.result.failure_pairs) recovery_kernels(c, pair, forces, forces_text);
+  for (const FailurePair& pair : c.result.failure_pairs) recovery_kernels(c, pair);
 }
 
 std::vector<FailurePair> coupled_pairs(const SymbolicDynamics& d, int points) {

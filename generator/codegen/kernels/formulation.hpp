@@ -28,7 +28,7 @@ class Formulation {
   // ---- Fixed base (or a floating base in quasi-velocities).
   virtual void mass_matrix_and_bias() = 0;        // mass_matrix, bias
   virtual void coriolis() = 0;                    // coriolis_matrix, christoffel (where asked)
-  virtual void inertia_and_bias() = 0;            // helper: H and C qd from one program
+  virtual void inertia_and_bias() = 0;            // helper: H and C qd from one program (for dynamics())
   virtual void kinetic_energy() = 0;
   virtual void momentum() = 0;
   // The inverse_dynamics kernel (and the drive model's) when this formulation has its own;
@@ -44,6 +44,12 @@ class Formulation {
                                         Bindings& bindings) = 0;
   // Free-floating inverse_dynamics when this formulation has its own.
   virtual bool free_floating_inverse_dynamics() = 0;
+
+  // ---- Fused kernels: dynamics (H and h = C qd + forces) and nonlinear_effects (h alone) as one
+  // program each, one trigonometric pass, when this formulation has them; false: the family
+  // builds them from inertia_and_bias / bias and the force kernels.
+  virtual bool dynamics() { return false; }
+  virtual bool nonlinear_effects() { return false; }
 };
 
 // Can the recursions describe this robot? (Rigid serial chain, fixed or free-floating base.)

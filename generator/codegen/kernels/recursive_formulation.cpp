@@ -57,13 +57,9 @@ class RecursiveFormulation : public Formulation {
           "8, h_imk), at gamma[(i * dof + j) * dof + k]."));
   }
 
-  void inertia_and_bias() override {
-    SpatialRecursions both(c_.d.kinematics);
-    std::vector<ProgramOutput> outs;
-    KernelContext::symmetric_outputs(outs, both.inertia(), "H");
-    KernelContext::vector_outputs(outs, both.newton_euler(c_.rate_symbols(), c_.zeros()), "b");
-    c_.result.helpers.push_back(c_.tape_kernel(inertia_and_bias_helper(c_), true, outs, "", both.bindings()));
-  }
+  // Not needed: the fused `dynamics` kernel is its own program here (with gravity inside the
+  // recursion), and every caller of H and C qd at one state calls it.
+  void inertia_and_bias() override {}
 
   void kinetic_energy() override {
     SpatialRecursions energy(c_.d.kinematics);
@@ -82,22 +78,47 @@ class RecursiveFormulation : public Formulation {
     std::vector<ProgramInput> accelerations;
     std::vector<ex> qdd;
     c_.acceleration_symbols(accelerations, qdd);
-    // Gravity enters the recursion as the base acceleration -g (fixed base: base frame = world).
-    std::vector<ex> base_acceleration;
-    if (c_.has_gravity)
-      for (int r = 0; r < 3; ++r) base_acceleration.push_back(-(*c_.d.robot->gravity)[r].expr);
-    std::vector<ex> tau = rnea.newton_euler(c_.rate_symbols(), qdd, base_acceleration);
-    if (c_.d.spring_force)
-      for (int i = 0; i < c_.n; ++i) tau[i] += (*c_.d.spring_force)(i, 0) + (*c_.d.damping_force)(i, 0);
+    const std::vector<ex> base_acceleration = gravity_base_acceleration();
+    std::vector<ex> tau = with_joint_forces(rnea.newton_euler(c_.rate_symbols(), qdd, base_acceleration));
     std::vector<ProgramOutput> outs;
     KernelContext::vector_outputs(outs, tau, "tau");
-    const std::string force_doc = c_.has_extra_forces() ? " (+ g + spring + damping forces)" : "";
     c_.result.kernels.push_back(c_.tape_kernel(
-        c_.spec("inverse_dynamics", "Generalized forces tau = H(q) qdd + C(q, qd) qd" + force_doc +
+        c_.spec("inverse_dynamics", "Generalized forces tau = H(q) qdd + C(q, qd) qd" + force_doc() +
                                         ", recursive Newton-Euler" +
                                         (c_.has_gravity ? " (gravity as the base acceleration -g)." : ".")),
         true, outs, "", rnea.bindings(), accelerations));
     drive_inverse_dynamics(c_, base_acceleration, accelerations, qdd);
+    return true;
+  }
+
+  // Fixed base: H by the composite rigid body algorithm and h by one Newton-Euler pass at
+  // qdd = 0 with gravity as the base acceleration, in one program over shared link transforms.
+  bool dynamics() override {
+    if (c_.result.free_floating) return false;
+    SpatialRecursions both(c_.d.kinematics);
+    std::vector<ProgramOutput> outs;
+    KernelContext::symmetric_outputs(outs, both.inertia(), "H");
+    KernelContext::vector_outputs(
+        outs, with_joint_forces(both.newton_euler(c_.rate_symbols(), c_.zeros(), gravity_base_acceleration())), "h");
+    c_.result.kernels.push_back(c_.tape_kernel(
+        c_.spec("dynamics", "H(q) and h = C(q, qd) qd" + force_doc() +
+                                " at one state, one program (tau = H qdd + h): composite rigid body algorithm and "
+                                "recursive Newton-Euler at qdd = 0 over the same link transforms."),
+        true, outs, "", both.bindings()));
+    return true;
+  }
+
+  bool nonlinear_effects() override {
+    if (c_.result.free_floating) return false;
+    SpatialRecursions rnea(c_.d.kinematics);
+    std::vector<ProgramOutput> outs;
+    KernelContext::vector_outputs(
+        outs, with_joint_forces(rnea.newton_euler(c_.rate_symbols(), c_.zeros(), gravity_base_acceleration())), "h");
+    c_.result.kernels.push_back(c_.tape_kernel(
+        c_.spec("nonlinear_effects", "h = C(q, qd) qd" + force_doc() +
+                                         ", the inverse dynamics at qdd = 0: recursive Newton-Euler" +
+                                         (c_.has_gravity ? " (gravity as the base acceleration -g)." : ".")),
+        true, outs, "", rnea.bindings()));
     return true;
   }
 
@@ -160,6 +181,23 @@ class RecursiveFormulation : public Formulation {
   }
 
  private:
+  // Gravity enters the recursion as the base acceleration -g (fixed base: base frame = world).
+  std::vector<ex> gravity_base_acceleration() const {
+    std::vector<ex> a;
+    if (c_.has_gravity)
+      for (int r = 0; r < 3; ++r) a.push_back(-(*c_.d.robot->gravity)[r].expr);
+    return a;
+  }
+
+  // The joint springs and dampers of paper 2 (eqs. 16a, 16b) added to the recursion's forces.
+  std::vector<ex> with_joint_forces(std::vector<ex> tau) const {
+    if (c_.d.spring_force)
+      for (int i = 0; i < c_.n; ++i) tau[i] += (*c_.d.spring_force)(i, 0) + (*c_.d.damping_force)(i, 0);
+    return tau;
+  }
+
+  std::string force_doc() const { return c_.has_extra_forces() ? " (+ g + spring + damping forces)" : ""; }
+
   KernelSpec mass_matrix_kernel() {
     SpatialRecursions crba(c_.d.kinematics);
     std::vector<ProgramOutput> outs;
