@@ -2,7 +2,11 @@
 // overlays in tests/peers/data: each loads and agrees with MuJoCo and DART, fixed base (H and
 // C qd + g with gravity) and free-floating (H* and c*). General joint-origin angles on every
 // joint (the Kinova's CAD angles, the iiwa variant) are the cases that used to break numeric
-// evaluation on a free-floating base.
+// evaluation on a free-floating base. The Panda's finger is a prismatic joint (a MuJoCo slide
+// joint, a DART PrismaticJoint), and its hand is merged through a fixed joint at yaw -pi/4.
+//
+// Each robot is derived once and compared with every peer in the same test case: the derivation
+// is what costs here (seconds per arm), the comparisons are milliseconds.
 #include <catch2/catch.hpp>
 
 #include "tests/peers/support/check_agreement.hpp"
@@ -17,28 +21,33 @@ using namespace recoverdyn::peers;
 
 namespace {
 
-// The Panda (a prismatic finger) is not here: the peer models are built for revolute joints
-// only (tests/peers/support); it is read and evaluated by tests/inputs.
-const char* const kUrdfRobots[] = {"kinova_gen3", "unitree_z1", "talos_left_arm", "kinova_gen3_free_floating",
-                                   "iiwa7_free_floating_general_angles"};
+#if defined(RECOVERDYN_HAVE_MUJOCO) || defined(RECOVERDYN_HAVE_DART)
+void check_against_peers(const char* robot, unsigned seed) {
+#ifdef RECOVERDYN_HAVE_MUJOCO
+  check_agreement(robot, make_mujoco_peer, seed);
+#endif
+#ifdef RECOVERDYN_HAVE_DART
+  check_agreement(robot, make_dart_peer, seed + 100);
+#endif
+}
+#endif
 
 }  // namespace
 
-#ifdef RECOVERDYN_HAVE_MUJOCO
-TEST_CASE("MuJoCo: real arm URDFs and general joint-origin angles", "[peers][mujoco][urdf]") {
+#if defined(RECOVERDYN_HAVE_MUJOCO) || defined(RECOVERDYN_HAVE_DART)
+TEST_CASE("real arm URDFs on a fixed base agree with MuJoCo and DART", "[peers][mujoco][dart][urdf]") {
   unsigned seed = 201;
-  for (const char* robot : kUrdfRobots) SECTION(robot) { check_agreement(robot, make_mujoco_peer, seed++); }
+  for (const char* robot : {"kinova_gen3", "unitree_z1", "talos_left_arm", "panda"})
+    SECTION(robot) { check_against_peers(robot, seed++); }
 }
-#endif
 
-#ifdef RECOVERDYN_HAVE_DART
-TEST_CASE("DART: real arm URDFs and general joint-origin angles", "[peers][dart][urdf]") {
-  unsigned seed = 301;
-  for (const char* robot : kUrdfRobots) SECTION(robot) { check_agreement(robot, make_dart_peer, seed++); }
+TEST_CASE("free-floating arms with general joint-origin angles agree with MuJoCo and DART",
+          "[peers][mujoco][dart][urdf]") {
+  unsigned seed = 211;
+  for (const char* robot : {"kinova_gen3_free_floating", "iiwa7_free_floating_general_angles", "panda_free_floating"})
+    SECTION(robot) { check_against_peers(robot, seed++); }
 }
-#endif
-
-#if !defined(RECOVERDYN_HAVE_MUJOCO) && !defined(RECOVERDYN_HAVE_DART)
+#else
 TEST_CASE("real arm URDFs against the peers", "[peers][urdf]") {
   WARN("SKIPPED: neither MuJoCo nor DART found; the URDF arms were not cross-validated");
 }

@@ -3,6 +3,7 @@
 #include <dart/dynamics/BodyNode.hpp>
 #include <dart/dynamics/FreeJoint.hpp>
 #include <dart/dynamics/Inertia.hpp>
+#include <dart/dynamics/PrismaticJoint.hpp>
 #include <dart/dynamics/RevoluteJoint.hpp>
 #include <dart/dynamics/Skeleton.hpp>
 
@@ -31,17 +32,26 @@ SkeletonPtr make_dart_skeleton(const PeerRobot& robot) {
     parent = skeleton->createJointAndBodyNodePair<FreeJoint>(nullptr, joint, body).second;
   }
   for (const PeerLink& link : robot.links) {
-    // Child body frame = parent * placement * Rot(axis, q): the joint frame coincides with
-    // the child body frame (identity child-to-joint transform).
-    RevoluteJoint::Properties joint;
-    joint.mName = link.joint_name;
-    joint.mAxis = link.axis;
-    joint.mT_ParentBodyToJoint = link.placement;
-    joint.mT_ChildBodyToJoint = Eigen::Isometry3d::Identity();
+    // Child body frame = parent * placement * Rot(axis, q) (or * Trans(q axis)): the joint frame
+    // coincides with the child body frame (identity child-to-joint transform).
     BodyNode::Properties body;
     body.mName = link.body_name;
     body.mInertia = inertia(link.body);
-    parent = skeleton->createJointAndBodyNodePair<RevoluteJoint>(parent, joint, body).second;
+    if (link.prismatic) {
+      PrismaticJoint::Properties joint;
+      joint.mName = link.joint_name;
+      joint.mAxis = link.axis;
+      joint.mT_ParentBodyToJoint = link.placement;
+      joint.mT_ChildBodyToJoint = Eigen::Isometry3d::Identity();
+      parent = skeleton->createJointAndBodyNodePair<PrismaticJoint>(parent, joint, body).second;
+    } else {
+      RevoluteJoint::Properties joint;
+      joint.mName = link.joint_name;
+      joint.mAxis = link.axis;
+      joint.mT_ParentBodyToJoint = link.placement;
+      joint.mT_ChildBodyToJoint = Eigen::Isometry3d::Identity();
+      parent = skeleton->createJointAndBodyNodePair<RevoluteJoint>(parent, joint, body).second;
+    }
   }
   skeleton->setGravity(robot.gravity);
   return skeleton;

@@ -31,11 +31,12 @@ KDL::Chain make_kdl_chain(const PeerRobot& robot) {
   if (robot.moving_base()) throw std::invalid_argument("the KDL peer models fixed bases only");
   KDL::Chain c;
   for (const PeerLink& link : robot.links) {
-    // Rotation about the placed axis through the placed origin, both in the parent frame:
-    // pose(q) = Rot(R a, q) about p, then (R, p) = placement * Rot(a, q).
+    // Rotation about (or translation along) the placed axis through the placed origin, both in
+    // the parent frame: pose(q) = Rot(R a, q) about p, then (R, p) = placement * Rot(a, q); a
+    // slide gives (R, p + q R a) = placement * Trans(q a).
     const Eigen::Vector3d origin = link.placement.translation();
     const Eigen::Vector3d axis = link.placement.linear() * link.axis;
-    KDL::Joint joint(link.joint_name, kdl(origin), kdl(axis), KDL::Joint::RotAxis);
+    KDL::Joint joint(link.joint_name, kdl(origin), kdl(axis), link.prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis);
     c.addSegment(KDL::Segment(link.body_name, joint, kdl(link.placement), kdl(link.body)));
   }
   return c;

@@ -137,8 +137,10 @@ std::string mujoco_mjcf(const PeerRobot& robot) {
   }
   for (const PeerLink& link : robot.links) {
     xml += indent + fmt::format("<body name=\"{}\" {}>\n", link.body_name, frame(link.placement));
-    xml += indent + fmt::format("  <joint name=\"{}\" type=\"hinge\" pos=\"0 0 0\" axis=\"{}\"/>\n", link.joint_name,
-                                numbers({link.axis.x(), link.axis.y(), link.axis.z()}));
+    // A slide joint moves the body frame along the axis: placement * Trans(q a), as a hinge
+    // gives placement * Rot(a, q). No range is given: the states sampled are not limited.
+    xml += indent + fmt::format("  <joint name=\"{}\" type=\"{}\" pos=\"0 0 0\" axis=\"{}\"/>\n", link.joint_name,
+                                link.prismatic ? "slide" : "hinge", numbers({link.axis.x(), link.axis.y(), link.axis.z()}));
     xml += indent + "  " + inertial(link.body) + "\n";
     indent += "  ";
     ++open;

@@ -24,6 +24,9 @@ Eigen::Vector3d vector3(const Vector3P& v, const GiNaC::exmap& defaults) {
 Eigen::Isometry3d transform(const JointPlacement& p, const GiNaC::exmap& defaults) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = vector3(p.xyz, defaults);
+  // The angles as the description gives them (a composed URDF origin or a DH row carries its
+  // exact rotation besides, and its angles within 1e-15 rad of it): the peer is built from the
+  // file's numbers, so the agreement also bounds recoverdyn's exact circle-point rotations.
   t.linear() = rpy_matrix(value(p.rpy[0], defaults), value(p.rpy[1], defaults), value(p.rpy[2], defaults));
   return t;
 }
@@ -69,14 +72,13 @@ PeerRobot peer_robot_from_description(const RobotDescription& robot) {
     // rigid peer models; refuse rather than compare a different system.
     if (link.motor)
       throw std::invalid_argument("peer models: link '" + link.name + "' has a flexible-joint motor; only rigid chains are built");
-    if (link.joint_type != JointType::revolute)
-      throw std::invalid_argument("peer models: only revolute joints are built (link '" + link.name + "')");
     PeerLink p;
     p.body_name = link.name;
     p.joint_name = link.joint_name;
     p.placement = transform(link.placement, defaults);
     if (k == 0) p.placement = mount * p.placement;
     p.axis = {value(link.placement.axis[0]), value(link.placement.axis[1]), value(link.placement.axis[2])};
+    p.prismatic = link.joint_type == JointType::prismatic;
     p.body = body(link.inertial, r.planar, defaults);
     r.links.push_back(p);
   }

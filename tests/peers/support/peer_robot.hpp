@@ -1,7 +1,8 @@
 // A robot description evaluated to doubles, in the conventions every peer engine shares
 // (shared/reference/peer_models.yaml header): joint k sits at a fixed transform (xyz, then
-// R = Rz(yaw) Ry(pitch) Rx(roll)) in its parent's frame and turns about its local axis; link k's
-// frame is the joint frame after that rotation; inertia is about the CM in the link frame.
+// R = Rz(yaw) Ry(pitch) Rx(roll)) in its parent's frame and turns about its local axis
+// (revolute) or slides along it (prismatic); link k's frame is the joint frame after that
+// motion; inertia is about the CM in the link frame.
 // Built from the very RobotDescription recoverdyn derives from (design symbols at their
 // defaults), so that a disagreement is a disagreement about dynamics, not about data.
 #pragma once
@@ -28,6 +29,8 @@ struct PeerLink {
   // (base frame, or world for a fixed base -> joint 1).
   Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit axis in the joint frame
+  // Revolute: link frame = joint frame * Rot(axis, q); prismatic: joint frame * Trans(q axis).
+  bool prismatic = false;
   PeerBody body;
 };
 
