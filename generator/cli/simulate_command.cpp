@@ -65,7 +65,10 @@ class Progress {
 int run_simulate(const SimulateOptions& o) {
   compile::RobotCache cache;
   auto lookup = [&](const runtime::RobotReference& robot) -> const runtime::KernelTable* {
-    if (const runtime::KernelTable* builtin = generated::builtin_registry().find(robot.name)) return builtin;
+    // A bare URDF (empty name) is always built from its file: a built-in robot of the same
+    // name may have another base or other data.
+    if (!robot.name.empty())
+      if (const runtime::KernelTable* builtin = generated::builtin_registry().find(robot.name)) return builtin;
     const runtime::KernelTable& table = cache.load(robot.file, [&](const std::string& line) {
       if (!o.quiet) std::cerr << line << "\n";
     });

@@ -62,7 +62,10 @@ struct Scenario {
 
 // What a lookup is asked for: the description's `robot` name and the description file (so a
 // lookup may compile a robot that is not built in, generator/compile/robot_cache.hpp). Converts
-// to the name, so a lookup by name alone is a function of `const std::string&`.
+// to the name, so a lookup by name alone is a function of `const std::string&`. For a bare URDF
+// (`robot: arm.urdf`) the name is empty: only the file's reader knows it, so such a robot is
+// always built from the file (never matched to a built-in robot by name) and the scenario takes
+// its name from the table.
 struct RobotReference {
   std::string name;
   std::string file;

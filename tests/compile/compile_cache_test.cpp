@@ -4,6 +4,8 @@
 // first runs share one entry, and a missing compiler is a clear input error.
 #include <catch2/catch.hpp>
 
+#include "tests/compile/cli_run.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -18,44 +20,8 @@
 
 namespace {
 namespace fs = std::filesystem;
-
-const fs::path root = RECOVERDYN_SOURCE_DIR;
-const fs::path cli = fs::path(RECOVERDYN_BINARY_DIR) / "recoverdyn";
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-struct Run {
-  int status;
-  std::string err;
-};
-
-// Runs the CLI with the cache in `cache`; stderr captured.
-Run run(const fs::path& cache, const std::string& arguments, const std::string& environment = "") {
-  const fs::path err = cache.parent_path() / ("stderr_" + std::to_string(::getpid()) + ".txt");
-  const std::string command = "RECOVERDYN_CACHE_DIR='" + cache.string() + "' " + environment + " '" + cli.string() +
-                              "' " + arguments + " > /dev/null 2> '" + err.string() + "'";
-  int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(err)};
-}
-
-struct Scratch {
-  fs::path dir = fs::temp_directory_path() / ("recoverdyn_compile_" + std::to_string(::getpid()));
-  Scratch() {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-};
+using namespace recoverdyn::test;
+const fs::path& root = source_root;
 
 // A robot no build contains: three links on a free-floating spacecraft (plausible values: a
 // 100 kg spacecraft, 1 m links of 5-8 kg).
