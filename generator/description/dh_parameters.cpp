@@ -36,6 +36,14 @@ std::optional<ex> quarter_turn(double angle) {
   return ex(GiNaC::numeric(static_cast<long>(k), 4) * GiNaC::Pi);
 }
 
+// The joint frame's rotation Rx(alpha) Rz(theta0): rpy angles for printing, and the exact
+// product of the two circle-point rotations whenever those angles do not give it exactly.
+void place_rx_rz(JointPlacement& p, const ex& alpha, const ex& theta) {
+  p.rpy = rpy_of_rx_rz(alpha, theta);
+  const matrix exact = rx_rz_rotation(alpha, theta);
+  if (!same_matrix(placement_rotation(p), exact)) p.rotation = exact;
+}
+
 }  // namespace
 
 ex dh_angle(const ex& angle) {
@@ -49,25 +57,28 @@ ex dh_angle(const ex& angle) {
 Vector3P rpy_of_rx_rz(const ex& alpha, const ex& theta) {
   if (theta.is_zero()) return {constant(alpha), constant(0), constant(0)};
   if (alpha.is_zero()) return {constant(0), constant(0), constant(theta)};
-  matrix target = rpy_rotation(alpha, 0, 0).mul(rpy_rotation(0, 0, theta));
-  // ZYX angles of the target: pitch = -asin(R20), roll = atan2(R21, R22), yaw = atan2(R10, R00).
-  double r20 = to_double(target(2, 0));
-  double roll, pitch, yaw;
-  if (std::abs(std::abs(r20) - 1) < 1e-14) {  // gimbal lock: only roll -/+ yaw is defined
-    pitch = r20 < 0 ? M_PI / 2 : -M_PI / 2;
+  matrix target = rx_rz_rotation(alpha, theta);
+  // ZYX angles of the target: pitch = atan2(-R20, |(R00, R10)|) (accurate also near +-pi/2,
+  // where asin(R20) loses half the digits), roll = atan2(R21, R22), yaw = atan2(R10, R00).
+  const double r00 = to_double(target(0, 0)), r10 = to_double(target(1, 0)), r20 = to_double(target(2, 0));
+  double roll, pitch = std::atan2(-r20, std::hypot(r00, r10)), yaw;
+  if (std::hypot(r00, r10) < 1e-15) {  // gimbal lock: only roll -/+ yaw is defined
     yaw = 0;
     roll = std::atan2(-to_double(target(1, 2)), to_double(target(1, 1)));
   } else {
-    pitch = -std::asin(r20);
     roll = std::atan2(to_double(target(2, 1)), to_double(target(2, 2)));
-    yaw = std::atan2(to_double(target(1, 0)), to_double(target(0, 0)));
+    yaw = std::atan2(r10, r00);
   }
   auto r = quarter_turn(roll), p = quarter_turn(pitch), y = quarter_turn(yaw);
   if (r && p && y && same_matrix(rpy_rotation(*r, *p, *y), target)) return {constant(*r), constant(*p), constant(*y)};
-  // Not a composition of quarter turns: the angles as exact decimals of the doubles (the model
-  // then uses the nearest rational point of the circle, error below 1e-15 rad).
+  // Not a composition of quarter turns: the angles as 15-decimal rationals, for printing and
+  // export only (the placement keeps the exact rotation, place_rx_rz).
   auto decimal = [](double v) { return constant(GiNaC::numeric(static_cast<long>(std::llround(v * 1e15)), 1000000000000000L)); };
   return {decimal(roll), decimal(pitch), decimal(yaw)};
+}
+
+matrix rx_rz_rotation(const ex& alpha, const ex& theta) {
+  return rpy_rotation(alpha, 0, 0).mul(rpy_rotation(0, 0, theta));
 }
 
 JointPlacement modified_dh_placement(const DhRow& row) {
@@ -80,7 +91,7 @@ JointPlacement modified_dh_placement(const DhRow& row) {
     return combined(row.along_z.value * factor, row.along_z.expr * factor);
   };
   p.xyz = {row.along_x, scaled(-sin_alpha), scaled(cos_alpha)};
-  p.rpy = rpy_of_rx_rz(row.alpha.expr, row.theta.expr);
+  place_rx_rz(p, row.alpha.expr, row.theta.expr);
   p.axis = {0, 0, 1};
   return p;
 }
@@ -90,12 +101,12 @@ JointPlacement standard_dh_placement(const DhRow* previous, const DhRow& row) {
   p.axis = {0, 0, 1};
   if (!previous) {
     p.xyz = {constant(0), constant(0), constant(0)};
-    p.rpy = rpy_of_rx_rz(0, row.theta.expr);
+    place_rx_rz(p, 0, row.theta.expr);
     return p;
   }
   // E_{i-1} = Tz(d) Tx(a) Rx(alpha): translation (a, 0, d), rotation Rx(alpha); then Rz(theta0_i).
   p.xyz = {previous->along_x, constant(0), previous->along_z};
-  p.rpy = rpy_of_rx_rz(previous->alpha.expr, row.theta.expr);
+  place_rx_rz(p, previous->alpha.expr, row.theta.expr);
   return p;
 }
 

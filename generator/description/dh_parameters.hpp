@@ -41,8 +41,16 @@ struct DhRow {
 // other multiples of pi (pi/3) become a rational within 1e-16 rad.
 GiNaC::ex dh_angle(const GiNaC::ex& angle);
 
-// The rotation Rx(alpha) Rz(theta) as roll/pitch/yaw (R = Rz(yaw) Ry(pitch) Rx(roll)), exact when
-// the angles are multiples of pi/4 (and trivially whenever alpha or theta is 0).
+// The exact rotation Rx(alpha) Rz(theta) of two numeric angles: each factor is an rpy_rotation
+// (generator/symbolic/circle_point.hpp: quarter turns exactly, any other angle as a rational
+// point of the circle within 1e-12 rad), so the product is exactly orthogonal and within
+// 2e-12 rad of the true rotation (the angle of R_exact^T R).
+GiNaC::matrix rx_rz_rotation(const GiNaC::ex& alpha, const GiNaC::ex& theta);
+
+// The rotation Rx(alpha) Rz(theta) as roll/pitch/yaw (R = Rz(yaw) Ry(pitch) Rx(roll)): exact when
+// the product is a composition of quarter turns (and trivially whenever alpha or theta is 0),
+// else 15-decimal rationals of the angles for printing and export (the DH placements then carry
+// rx_rz_rotation itself in JointPlacement::rotation).
 Vector3P rpy_of_rx_rz(const GiNaC::ex& alpha, const GiNaC::ex& theta);
 
 // Placement of the joint of a modified-DH row in the previous link frame.
