@@ -1,7 +1,8 @@
-// recoverdyn evaluate ROBOT.yaml --q ... --qd ... --json: numeric values of the symbolic model.
+// recoverdyn evaluate ROBOT.yaml --q ... --qd ... --json: numeric values of the model at one state.
 #include "generator/cli/cli_common.hpp"
 #include "generator/description/description_reader.hpp"
 #include "generator/dynamics/numeric_evaluation.hpp"
+#include "generator/dynamics/recursive_evaluation.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -30,17 +31,29 @@ int run_evaluate(const EvaluateOptions& o) {
   RobotDescription robot = read_robot_description(o.robot);
   auto overrides = parse_overrides(o.set);
   apply_overrides(robot, overrides);
-  // C qd is differentiated numerically on the tape: no Christoffel symbols (cubic in n) needed.
-  SymbolicDynamics d = derive_dynamics(robot, DerivationOptions{false});
-  const std::size_t n = d.dof();
+  // Numbers only, so never the symbolic H: rigid chains on fixed and free-floating bases are
+  // evaluated from the recursions (O(n^2)); the other models from the symbolic model on a tape,
+  // with C qd differentiated numerically there (no Christoffel symbols, cubic in n).
+  std::unique_ptr<RecursiveEvaluator> recursive;
+  std::unique_ptr<SymbolicDynamics> symbolic;
+  std::unique_ptr<DynamicsEvaluator> evaluator;
+  const std::vector<Coordinate>* coordinates = nullptr;
+  if (recursive_evaluation_applies(robot)) {
+    recursive = std::make_unique<RecursiveEvaluator>(robot);
+    coordinates = &recursive->coordinates();
+  } else {
+    symbolic = std::make_unique<SymbolicDynamics>(derive_dynamics(robot, DerivationOptions{false}));
+    evaluator = std::make_unique<DynamicsEvaluator>(*symbolic);
+    coordinates = &symbolic->coordinates;
+  }
+  const std::size_t n = coordinates->size();
   std::vector<double> q = o.q.empty() ? std::vector<double>(n, 0.0) : parse_value_list(o.q, "--q");
   std::vector<double> qd = o.qd.empty() ? std::vector<double>(n, 0.0) : parse_value_list(o.qd, "--qd");
   std::string names;
-  for (const auto& c : d.coordinates) names += (names.empty() ? "" : ", ") + c.name;
+  for (const auto& c : *coordinates) names += (names.empty() ? "" : ", ") + c.name;
   if (q.size() != n) throw UsageError(fmt::format("--q: expected {} values ({}), got {}", n, names, q.size()));
   if (qd.size() != n) throw UsageError(fmt::format("--qd: expected {} values ({}), got {}", n, names, qd.size()));
-  DynamicsEvaluator evaluator(d);
-  NumericDynamics r = evaluator.evaluate(q, qd);
+  NumericDynamics r = recursive ? recursive->evaluate(q, qd) : evaluator->evaluate(q, qd);
   for (const auto& row : r.H) require_finite(row, "inertia matrix");
   require_finite(r.bias, "bias");
   if (r.base_angular_velocity) require_finite(*r.base_angular_velocity, "base velocity");

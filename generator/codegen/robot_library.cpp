@@ -126,10 +126,12 @@ GeneratedLibrary generate_robot_library(const RobotDescription& robot, const std
   auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   const ProgramTiming before = program_timing();
   const clock::time_point start = clock::now();
-  // Kernels::dynamics reads only the kinematic model (the recursions derive H and C qd).
+  // Kernels::dynamics reads only the kinematic model (the recursions derive H and C qd). Where
+  // the recursions apply, C and the Christoffel symbols come from them too (differentiated
+  // bindings), so the n^3 symbolic Christoffel symbols of H are not derived.
   SymbolicDynamics d = options.kernels == GenerateOptions::Kernels::dynamics && dynamics_only_applies(robot)
                            ? kinematic_dynamics(robot)
-                           : derive_dynamics(robot);
+                           : derive_dynamics(robot, DerivationOptions{!dynamics_only_applies(robot)});
   RobotKernels k = build_kernels(d, options);
   check_catalogue(k, robot_sizes(robot, k, static_cast<int>(d.dof()), static_cast<int>(d.kinematics.bodies.size()) - 1));
   const clock::time_point built = clock::now();

@@ -37,7 +37,6 @@ class DynamicsEvaluator {
   explicit DynamicsEvaluator(const SymbolicDynamics& dynamics,
                              const std::map<std::string, GiNaC::ex>& overrides = {});
   NumericDynamics evaluate(const std::vector<double>& q, const std::vector<double>& qd) const;
-  std::size_t tape_size() const { return tape_->size(); }
 
  private:
   struct CoordinateInputs {

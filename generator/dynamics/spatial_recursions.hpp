@@ -18,8 +18,11 @@
 // frame the base rows are the quasi-velocity (Euler-Poincare) equations, since the spatial
 // acceleration of a body in its own coordinates is the derivative of its body twist.
 // Spatial inertia of body k about the origin: (m, h = m c, A = I_c + m (|c|^2 1 - c c^T)).
+// Sources: link-local data and the CRBA in spatial_recursions.cpp, the Newton-Euler passes in
+// newton_euler.cpp, the free-floating elimination in base_elimination.cpp.
 #pragma once
 
+#include "generator/dynamics/binding_derivatives.hpp"
 #include "generator/model/kinematic_model.hpp"
 
 #include <ginac/ginac.h>
@@ -30,8 +33,6 @@
 #include <vector>
 
 namespace recoverdyn {
-
-using Bindings = std::vector<std::pair<GiNaC::symbol, GiNaC::ex>>;
 
 // Can the recursions describe this model? (Serial chain of rigid links; not with flexible-joint
 // rotors, whose kinetic energy the Lagrangian path handles.)
@@ -89,6 +90,9 @@ class SpatialRecursions {
                                    const std::vector<GiNaC::ex>& qdd = {});
 
   const Bindings& bindings() const { return bindings_; }
+  // The base twist: the constructor's symbols, or after reduced_dynamics with rates the
+  // zero-momentum twist nu_b (in terms of the bindings), in the same order.
+  const std::vector<GiNaC::ex>& base_twist() const { return base_twist_; }
 
  private:
   using V3 = std::array<GiNaC::ex, 3>;
@@ -129,19 +133,5 @@ class SpatialRecursions {
                                                 const std::vector<GiNaC::ex>& base_acceleration,
                                                 const std::vector<std::vector<GiNaC::ex>>& external_wrenches);
 };
-
-}  // namespace recoverdyn
-
-namespace recoverdyn {
-
-// Forward-mode differentiation along one coordinate through a binding sequence: every binding
-// b_i = e_i gets a derivative binding db_i = de_i/dq|explicit + sum_j (de_i/db_j) db_j (zero
-// derivatives are dropped), and so does every output. The result keeps the O(n) structure.
-struct DifferentiatedBindings {
-  Bindings bindings;             // derivative bindings only (append after the originals)
-  std::vector<GiNaC::ex> outputs;  // d(output)/dq
-};
-DifferentiatedBindings differentiate_bindings(const Bindings& bindings, const std::vector<GiNaC::ex>& outputs,
-                                              const Coordinate& coordinate, const std::string& stem);
 
 }  // namespace recoverdyn
