@@ -33,3 +33,12 @@ if(CMAKE_CXX_FLAGS MATCHES "-march=native")
   target_compile_definitions(recoverdyn_kernel_bench PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 set_target_properties(recoverdyn_kernel_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# Speed parity of a robot compiled at run time (generator/compile) with the built-in one.
+add_executable(recoverdyn_runtime_parity_bench runtime_parity_bench.cpp)
+target_include_directories(recoverdyn_runtime_parity_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(recoverdyn_runtime_parity_bench PRIVATE recoverdyn_generator recoverdyn_robots recoverdyn_runtime
+  benchmark::benchmark)
+target_compile_definitions(recoverdyn_runtime_parity_bench PRIVATE RECOVERDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(recoverdyn_runtime_parity_bench PRIVATE ${RECOVERDYN_WARNINGS})
+set_target_properties(recoverdyn_runtime_parity_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
