@@ -11,4 +11,10 @@ struct AnalysisInputError : InputError {
   using InputError::InputError;
 };
 
+// A request too large to answer in reasonable time (what was asked, the size reached, the option
+// that would let it run anyway): also the user's to decide, exit status 2.
+struct AnalysisSizeError : AnalysisInputError {
+  using AnalysisInputError::AnalysisInputError;
+};
+
 }  // namespace recoverdyn::analysis

@@ -1,5 +1,6 @@
 #include "generator/analysis/analysis_model.hpp"
 
+#include "generator/analysis/exact_zero.hpp"
 #include "generator/analysis/parameter_conditions.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
@@ -55,7 +56,8 @@ matrix rebase_translation_at_system_cm(const matrix& H, unsigned translations, c
 AnalysisModel build_analysis_model(const RobotDescription& robot, std::size_t max_nodes) {
   AnalysisModel m;
   m.robot = &robot;
-  m.dynamics = derive_dynamics(robot);
+  // Only H enters the analysis: the Christoffel symbols (n^3 derivatives of H) are not derived.
+  m.dynamics = derive_dynamics(robot, DerivationOptions{false});
   m.coordinates = m.dynamics.coordinates;
   m.parameters = m.dynamics.parameter_symbols();
   m.values = robot.default_substitution();
@@ -88,16 +90,11 @@ AnalysisModel build_analysis_model(const RobotDescription& robot, std::size_t ma
   // Only where the design conditions will be solved (parameter_conditions.hpp): few symbols, and
   // entries that run through few angles (expansion cost grows with the angles, not the DAG size).
   if (!m.parameters.empty() && m.parameters.size() <= kMaxConditionSymbols) {
-    auto inputs = coordinate_inputs(m.coordinates, m.parameters);
     bool small = true;
     for (unsigned r = 0; r < n && small; ++r)
       for (unsigned c = r; c < n && small; ++c) {
-        const ex& e = m.inertia_symbolic(r, c);
-        small = ExpressionTape(inputs, {e}).size() - inputs.size() <= max_nodes;
-        int angles = 0;
-        for (const auto& q : m.coordinates)
-          if (small && q.trigonometric() && (e.has(q.c) || e.has(q.s))) ++angles;
-        small = small && angles <= 4;
+        const ExpressionFacts f = expression_facts(m.inertia_symbolic(r, c), m.coordinates, m.parameters);
+        small = f.nodes <= max_nodes && f.angles <= (f.rational ? kMaxAnglesRational : 4);
       }
     if (small) {
       TrigCanonicalizer canon(m.coordinates);

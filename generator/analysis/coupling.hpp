@@ -11,7 +11,10 @@
 #include "generator/analysis/parameter_conditions.hpp"
 #include "generator/analysis/trig_zero_set.hpp"
 
+#include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace recoverdyn::analysis {
@@ -34,6 +37,27 @@ struct CouplingResult {
   GiNaC::ex value_expression;      // h_ij at the values (for sampling)
 };
 
-CouplingResult analyze_coupling(const AnalysisModel& model, const ExactZeroTester& tester, int failed, int working);
+// decided: the zero test of h_ij already made (by exact evaluation, CouplingTable); otherwise the
+// tester decides it.
+CouplingResult analyze_coupling(const AnalysisModel& model, const ExactZeroTester& tester, int failed, int working,
+                                const std::optional<ZeroDecision>& decided = std::nullopt);
+
+// Every coupling of a model, each unordered pair decided once (h_ij = h_ji) and shared by the
+// failures of i and of j. Entries small enough for the canonical form get it (it also gives
+// where h_ij vanishes); the others are decided together, by one exact evaluation of all of them
+// on one straight-line program (modular_torus.hpp) instead of one program per entry.
+class CouplingTable {
+ public:
+  CouplingTable(const AnalysisModel& model, const ExactZeroTester& tester);
+  CouplingResult get(int failed, int working);
+
+ private:
+  void evaluate_large();
+  const AnalysisModel& model_;
+  const ExactZeroTester& tester_;
+  std::map<std::pair<int, int>, CouplingResult> done_;
+  std::map<std::pair<int, int>, ZeroDecision> evaluated_;
+  bool large_evaluated_ = false;
+};
 
 }  // namespace recoverdyn::analysis

@@ -6,6 +6,8 @@
 #include "generator/symbolic/torus_identity.hpp"
 #include "generator/symbolic/trig_canonical.hpp"
 
+#include <algorithm>
+
 namespace recoverdyn::analysis {
 
 using namespace GiNaC;
@@ -21,15 +23,41 @@ std::size_t ExactZeroTester::nodes(const std::vector<ex>& expressions) const {
   return tape.size() - inputs.size();
 }
 
+ExpressionFacts expression_facts(const ex& e, const std::vector<Coordinate>& coordinates,
+                                 const std::vector<symbol>& parameters) {
+  // One straight-line program, read once: GiNaC's has() would walk the shared DAG as a tree.
+  auto inputs = coordinate_inputs(coordinates, parameters);
+  ExpressionTape tape(inputs, {e});
+  ExpressionFacts f;
+  f.nodes = tape.size() - inputs.size();
+  std::vector<bool> used(inputs.size(), false);
+  for (const auto& op : tape.ops()) {
+    if (op.kind == TapeOp::Kind::pow && op.exponent < 0) f.rational = true;
+    for (int a : op.args)
+      if (a < static_cast<int>(inputs.size())) used[a] = true;
+  }
+  for (int slot : tape.output_slots())
+    if (slot < static_cast<int>(inputs.size())) used[slot] = true;
+  std::size_t k = 0;  // coordinate_inputs: (c, s) or q, then the rate, per coordinate
+  for (const auto& c : coordinates) {
+    if (c.trigonometric()) {
+      if (used[k] || used[k + 1]) ++f.angles;
+      k += 2;
+    } else {
+      ++k;
+    }
+    ++k;
+  }
+  return f;
+}
+
 bool ExactZeroTester::small_enough(const ex& e) const {
   // Expansion cost grows with the number of angles a chain entry runs through (rotations that
-  // cancel only after reduction), not just with the DAG size.
-  // (DAG size first: has() walks the expression as a tree, affordable only on small DAGs.)
-  if (max_nodes_ == 0 || nodes({e}) > max_nodes_) return false;
-  int angles = 0;
-  for (const auto& c : coordinates_)
-    if (c.trigonometric() && (e.has(c.c) || e.has(c.s))) ++angles;
-  return angles <= max_angles_;
+  // cancel only after reduction), not just with the DAG size; for a rational function faster.
+  if (max_nodes_ == 0) return false;
+  const ExpressionFacts f = expression_facts(e, coordinates_, parameters_);
+  if (f.nodes > max_nodes_) return false;
+  return f.angles <= (f.rational ? std::min(kMaxAnglesRational, max_angles_) : max_angles_);
 }
 
 ZeroDecision ExactZeroTester::decide(const ex& e) const {
@@ -45,19 +73,26 @@ ZeroDecision ExactZeroTester::decide(const ex& e) const {
   return decide_all({e});
 }
 
+bool ExactZeroTester::divides(const std::vector<ex>& expressions) const {
+  ExpressionTape tape(coordinate_inputs(coordinates_, parameters_), expressions);
+  for (const auto& op : tape.ops())
+    if (op.kind == TapeOp::Kind::pow && op.exponent < 0) return true;
+  return false;
+}
+
 ZeroDecision ExactZeroTester::decide_all(const std::vector<ex>& expressions) const {
   bool small = max_nodes_ > 0;
   for (const auto& e : expressions) small = small && small_enough(e);
   ZeroDecision d;
-  if (small && nodes(expressions) <= 4 * max_nodes_) {
+  if (small && nodes(expressions) <= 4 * max_nodes_ && !divides(expressions)) {
     TrigCanonicalizer canon(coordinates_);
     d.method = "canonical form";
     d.identically_zero = true;
-    for (const auto& e : expressions)
-      if (!canon.is_zero(e)) {
-        d.identically_zero = false;
-        break;
-      }
+    d.nonzero.assign(expressions.size(), false);
+    for (std::size_t k = 0; k < expressions.size(); ++k) {
+      d.nonzero[k] = !canon.is_zero(expressions[k]);
+      d.identically_zero = d.identically_zero && !d.nonzero[k];
+    }
     return d;
   }
   // Modular evaluation first (fixed-size arithmetic); one point already certifies a nonzero
@@ -70,6 +105,7 @@ ZeroDecision ExactZeroTester::decide_all(const std::vector<ex>& expressions) con
     any = false;
     for (bool nz : modular->nonzero) any = any || nz;
     d.identically_zero = !any;
+    d.nonzero = modular->nonzero;
     d.method = "exact torus evaluation mod 2^61-1, " + std::to_string(modular->points) +
                (modular->points == 1 ? " point" : " points");
     return d;
@@ -77,6 +113,7 @@ ZeroDecision ExactZeroTester::decide_all(const std::vector<ex>& expressions) con
   TorusIdentityResult r = torus_identity_test(expressions, coordinates_, parameters_, 1);
   if (r.identically_zero) r = torus_identity_test(expressions, coordinates_, parameters_, torus_points_);
   d.identically_zero = r.identically_zero;
+  d.nonzero = r.nonzero;
   d.method = "exact torus evaluation, " + std::to_string(r.points) + (r.points == 1 ? " point" : " points");
   return d;
 }

@@ -1,11 +1,14 @@
 #include "generator/analysis/failure_analysis.hpp"
 
 #include "generator/symbolic/expression_printer.hpp"
+#include "generator/symbolic/expression_tape.hpp"
+#include "support/progress.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <set>
 
 namespace recoverdyn::analysis {
@@ -61,7 +64,8 @@ std::vector<int> resolve(const AnalysisModel& model, const std::vector<std::stri
 }
 
 FailureAnalysis analyze_failure(const AnalysisModel& model, const ExactZeroTester& tester, const WorkspaceSampler& sampler,
-                                const std::vector<int>& failed, const std::vector<IgnorabilityResult>& survey) {
+                                const std::vector<int>& failed, const std::vector<IgnorabilityResult>& survey,
+                                CouplingTable& couplings) {
   FailureAnalysis f;
   f.failed = failed;
   auto clock = std::chrono::steady_clock::now();
@@ -82,7 +86,7 @@ FailureAnalysis analyze_failure(const AnalysisModel& model, const ExactZeroTeste
   std::set<std::string> coupling_methods;
   for (int fi : failed)
     for (int j : f.working) {
-      f.couplings.push_back(analyze_coupling(model, tester, fi, j));
+      f.couplings.push_back(couplings.get(fi, j));
       coupling_methods.insert(f.couplings.back().method);
       if (f.couplings.back().coupled && std::find(f.coupled_with.begin(), f.coupled_with.end(), j) == f.coupled_with.end())
         f.coupled_with.push_back(j);
@@ -97,21 +101,10 @@ FailureAnalysis analyze_failure(const AnalysisModel& model, const ExactZeroTeste
   std::set<std::string> ignorability_methods;
   f.ignorable = true;
   for (int fi : failed) {
-    if (model.symbolic_canonical.empty()) {
-      // No design conditions to solve: the survey already decided it with the same tester.
-      IgnorabilityResult r = survey[fi];
-      r.conditions = model.parameters.empty()
-                         ? conditions_not_computed(ParameterConditions::Status::no_symbols, "no design symbols declared")
-                         : conditions_not_computed(ParameterConditions::Status::not_computed,
-                                                   model.parameters.size() > kMaxConditionSymbols
-                                                       ? "not computed: " + std::to_string(model.parameters.size()) +
-                                                             " design symbols, more than the branch search handles (" +
-                                                             std::to_string(kMaxConditionSymbols) + ")"
-                                                       : "not computed: expression too large");
-      f.ignorability.push_back(r);
-    } else {
-      f.ignorability.push_back(analyze_ignorability(model, tester, fi, true));
-    }
+    // The verdict is the survey's (same tester); only the design conditions are new here.
+    IgnorabilityResult r = survey[fi];
+    r.conditions = ignorability_conditions(model, fi);
+    f.ignorability.push_back(r);
     f.ignorable = f.ignorable && f.ignorability.back().ignorable;
     ignorability_methods.insert(f.ignorability.back().method);
   }
@@ -155,11 +148,34 @@ FailureAnalysis analyze_failure(const AnalysisModel& model, const ExactZeroTeste
   return f;
 }
 
+// Stops before the survey when it would be too large; the work is about the operations of H's
+// straight-line program times the coordinates (dH/dq_k for each k, each h_ij once).
+void check_size(const AnalysisModel& model, const AnalysisLimits& limits) {
+  if (limits.max_work == 0) return;
+  const unsigned n = model.inertia.rows();
+  std::vector<ex> entries;
+  for (unsigned a = 0; a < n; ++a)
+    for (unsigned b = a; b < n; ++b) entries.push_back(model.inertia(a, b));
+  auto inputs = coordinate_inputs(model.coordinates);
+  const std::size_t operations = ExpressionTape(inputs, entries).size() - inputs.size();
+  const std::size_t work = operations * model.dof();
+  if (work <= limits.max_work) return;
+  throw AnalysisSizeError("analyze " + model.robot->name + ": too large for the size guard: H(q) has " +
+                          std::to_string(operations) + " operations (its straight-line program at the parameter values)" +
+                          " over " + std::to_string(model.dof()) + " coordinates, " + std::to_string(work) +
+                          " units of work (operations x coordinates) > " + limits.limit_option + " " +
+                          std::to_string(limits.max_work) + "; run with " + limits.limit_option + " " +
+                          std::to_string(work) + " (or 0: no limit) to analyze it anyway, with progress on stderr");
+}
+
 }  // namespace
 
-AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector<std::vector<std::string>>& failure_sets) {
+AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector<std::vector<std::string>>& failure_sets,
+                                const AnalysisLimits& limits) {
   auto start = std::chrono::steady_clock::now();
   AnalysisReport report;
+  Progress progress("analyze " + robot.name, 0);
+  progress.step("deriving H(q) (" + std::to_string(robot.links.size()) + " links)");
   report.model = build_analysis_model(robot);
   auto clock = start;
   trace("model", clock);
@@ -185,12 +201,20 @@ AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector
   } else {
     for (const auto& names : failure_sets) sets.push_back(resolve(model, names));
   }
+  check_size(model, limits);
   ExactZeroTester tester(model.coordinates, {});
   WorkspaceSampler sampler(model.coordinates);
-  for (int k = 0; k < static_cast<int>(model.dof()); ++k)
-    report.survey.push_back(analyze_ignorability(model, tester, k, false));
+  report.survey = survey_ignorability(model, tester, [&](const std::string& what) { progress.step(what); });
   trace("ignorability survey", clock);
-  for (const auto& s : sets) report.failures.push_back(analyze_failure(model, tester, sampler, s, report.survey));
+  CouplingTable couplings(model, tester);
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    std::vector<std::string> fnames;
+    for (int c : sets[k]) fnames.push_back(model.coordinates[c].name);
+    progress.step("failure " + std::to_string(k + 1) + "/" + std::to_string(sets.size()) + " (" + joined(fnames) +
+                  "): coupling, output controllability, ignorability, sacrifice");
+    report.failures.push_back(analyze_failure(model, tester, sampler, sets[k], report.survey, couplings));
+  }
+  progress.finish();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

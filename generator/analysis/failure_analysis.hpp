@@ -47,8 +47,23 @@ struct AnalysisReport {
   const std::string& name(int coordinate) const { return coordinates.at(coordinate); }
 };
 
+// The size guard: the analysis evaluates dH/dq_k for every coordinate k (the ignorability
+// survey) and every h_ij, so its work grows like (operations of H's straight-line program) x
+// (coordinates). Beyond the limit it stops before that work with an AnalysisSizeError that
+// names the size reached and the option that raises the limit. Measured (bench/README.md,
+// analyze growth; 2 loaded cores): 458k units (planar free-floating N = 30) take 1.5 min and the
+// time grows faster than the units, so the default stops what would run beyond ~10 minutes.
+constexpr std::size_t kDefaultMaxAnalysisWork = 2'000'000;
+
+struct AnalysisLimits {
+  std::size_t max_work = kDefaultMaxAnalysisWork;  // operations of H x coordinates; 0: no limit
+  std::string limit_option = "--max-work";         // named in the size error
+};
+
 // failure_sets: each entry is one failure (k names); empty = every joint (and every actuated
 // base coordinate of a floating base) failing alone. `robot` must outlive the report.
-AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector<std::vector<std::string>>& failure_sets);
+// Progress goes to stderr once the analysis has run a few seconds (support/progress.hpp).
+AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector<std::vector<std::string>>& failure_sets,
+                                const AnalysisLimits& limits = {});
 
 }  // namespace recoverdyn::analysis

@@ -10,6 +10,7 @@
 #include "generator/analysis/exact_zero.hpp"
 #include "generator/analysis/parameter_conditions.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,12 +22,23 @@ struct IgnorabilityResult {
   bool ignorable = false;
   std::string method;
   std::string note;
-  std::vector<std::string> nonzero_entries;  // e.g. "dh_q1q1/dq2" (canonical form only)
+  std::vector<std::string> nonzero_entries;  // e.g. "dh_q1q1/dq2", certified nonzero (either method)
   ParameterConditions conditions;            // designs under which it is ignorable
 };
 
 // with_conditions: also solve for the design conditions (skipped for the quick survey).
 IgnorabilityResult analyze_ignorability(const AnalysisModel& model, const ExactZeroTester& tester, int coordinate,
                                         bool with_conditions);
+
+// The survey: is each coordinate ignorable at all (only a yes/no each)? A small polynomial H
+// (fixed bases) is decided per coordinate as above, by canonical forms; a rational H (the
+// free-floating H*, the system-CM rebased floating base) or a large one by one modular pass that
+// carries the derivatives along every coordinate (modular_derivatives.hpp): no derivative
+// expression is built and nothing is canonicalised. `progress` (may be empty) hears each step.
+std::vector<IgnorabilityResult> survey_ignorability(const AnalysisModel& model, const ExactZeroTester& tester,
+                                                    const std::function<void(const std::string&)>& progress);
+
+// The designs under which the coordinate is ignorable (needs the canonical symbolic H).
+ParameterConditions ignorability_conditions(const AnalysisModel& model, int coordinate);
 
 }  // namespace recoverdyn::analysis

@@ -1,6 +1,7 @@
 #include "generator/analysis/modular_torus.hpp"
 
 #include "generator/analysis/analysis_model.hpp"
+#include "generator/analysis/prime_field.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 
 #include <random>
@@ -9,50 +10,7 @@ namespace recoverdyn::analysis {
 
 using namespace GiNaC;
 
-namespace {
-
-using u64 = unsigned long long;
-using u128 = unsigned __int128;
-constexpr u64 P = (1ULL << 61) - 1;
-
-u64 mulmod(u64 a, u64 b) {
-  u128 x = static_cast<u128>(a) * b;
-  u64 lo = static_cast<u64>(x & P), hi = static_cast<u64>(x >> 61);
-  u64 r = lo + hi;
-  return r >= P ? r - P : r;
-}
-u64 addmod(u64 a, u64 b) {
-  u64 r = a + b;
-  return r >= P ? r - P : r;
-}
-u64 powmod(u64 a, u64 e) {
-  u64 r = 1;
-  while (e) {
-    if (e & 1) r = mulmod(r, a);
-    a = mulmod(a, a);
-    e >>= 1;
-  }
-  return r;
-}
-u64 inverse(u64 a) { return powmod(a, P - 2); }
-
-// A rational constant mod p (nullopt: not rational, or its denominator is divisible by p).
-std::optional<u64> to_field(const ex& value) {
-  if (!is_a<numeric>(value)) return std::nullopt;
-  const numeric& v = ex_to<numeric>(value);
-  if (!v.is_rational()) return std::nullopt;
-  auto reduce = [](const numeric& integer) {
-    const numeric modulus(static_cast<unsigned long>(P));
-    numeric r = mod(integer, modulus);  // in [0, P)
-    if (r.is_negative()) r += modulus;
-    return static_cast<u64>(r.to_long());
-  };
-  u64 num = reduce(v.numer()), den = reduce(v.denom());
-  if (den == 0) return std::nullopt;
-  return mulmod(num, inverse(den));
-}
-
-}  // namespace
+using namespace field;
 
 std::optional<ModularTorusResult> modular_torus_test(const std::vector<ex>& expressions,
                                                      const std::vector<Coordinate>& coordinates,

@@ -1,5 +1,7 @@
-// recoverdyn analyze ROBOT.yaml [--failed NAME[,NAME...]] [--json | --markdown] [--set name=value]:
-// the exact failure-recoverability analysis of paper 1 (generator/analysis).
+// recoverdyn analyze ROBOT.yaml [--failed NAME[,NAME...]] [--json | --markdown] [--set name=value]
+// [--max-work N]: the exact failure-recoverability analysis of paper 1 (generator/analysis).
+// Progress goes to stderr once it runs a few seconds; a model over the size guard stops with
+// exit status 2, naming its size and --max-work.
 #include "generator/analysis/decoupling_figure.hpp"
 #include "generator/analysis/decoupling_matrix.hpp"
 #include "generator/analysis/report.hpp"
@@ -26,6 +28,7 @@ struct AnalyzeOptions {
   std::string figures;
   bool markdown = false;
   std::vector<std::string> set;
+  std::size_t max_work = analysis::kDefaultMaxAnalysisWork;
 };
 
 std::vector<std::string> split_names(const std::string& text) {
@@ -47,7 +50,9 @@ int run_analyze(const AnalyzeOptions& o) {
   apply_overrides(robot, parse_overrides(o.set));
   std::vector<std::vector<std::string>> sets;
   for (const auto& f : o.failed) sets.push_back(split_names(f));
-  analysis::AnalysisReport report = analysis::analyze_failures(robot, sets);
+  analysis::AnalysisLimits limits;
+  limits.max_work = o.max_work;
+  analysis::AnalysisReport report = analysis::analyze_failures(robot, sets, limits);
   std::string rendered = o.json ? analysis::render_json(report)
                                 : o.markdown ? analysis::render_markdown(report) : analysis::render_text(report);
   if (!robot.flexible()) {
@@ -119,6 +124,9 @@ void register_analyze(CLI::App& app, CommandRunner& run) {
   sub->add_flag("--json", o->json, "print one JSON object (schema recoverdyn.analyze/1)");
   sub->add_flag("--markdown", o->markdown, "print Markdown with LaTeX formulas");
   sub->add_option("--set", o->set, "override symbol defaults: name=value[,name=value]");
+  sub->add_option("--max-work", o->max_work,
+                  "size guard: the largest analysis run, operations of H times coordinates (0: no limit)")
+      ->default_val(analysis::kDefaultMaxAnalysisWork);
   sub->add_option("--figures", o->figures, "flexible joints: write the det A = 0 figure (paper 2 Fig. 10) into this folder");
   sub->callback([o, &run] { run = [o] { return run_analyze(*o); }; });
 }
