@@ -3,8 +3,9 @@
 
 Writes planar chains (fixed and free-floating base, numeric parameters, optionally some design
 symbols) and spatial chains made of repeated iiwa-like links, then times recoverdyn commands on
-them and records the peak resident memory (/usr/bin/time -f %M). Prints a Markdown table and the
-growth exponent fitted by least squares on log(time) vs log(N) over the cases that finished.
+them and records the peak resident memory and the CPU time (/usr/bin/time -f "%M %U %S"). Prints
+a Markdown table and the growth exponents (wall and CPU time) fitted by least squares on log(time)
+vs log(N) over the cases that finished.
 
   bench/scaling.py --recoverdyn build/recoverdyn --command evaluate --family planar_fixed --n 2,4,8,16,30
   bench/scaling.py --command analyze --family planar_free --n 2,3,4,5,6 --symbols 1
@@ -19,6 +20,7 @@ import argparse
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -112,24 +114,33 @@ def run_case(args, n, workdir):
     with open(path, "w") as f:
         f.write(text)
     cmd = command_line(args.recoverdyn, args.command, path, n, workdir)
-    timed = ["/usr/bin/time", "-f", "%M", "-o", os.path.join(workdir, "time.txt")] + cmd
+    # peak RSS (kB), user and system CPU seconds: on a loaded machine the CPU time is the steadier
+    # measure, the wall time includes the waits for a core.
+    timed = ["/usr/bin/time", "-f", "%M %U %S", "-o", os.path.join(workdir, "time.txt")] + cmd
     start = time.monotonic()
+    # Own process group, so that a timeout stops the measured command too, not only /usr/bin/time
+    # (an orphan left running would load every later measurement).
+    p = subprocess.Popen(timed, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
     try:
-        p = subprocess.run(timed, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=args.timeout)
+        _, err = p.communicate(timeout=args.timeout)
     except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.communicate()
         return {"n": n, "status": f"> {args.timeout:g} s (stopped)"}
     seconds = time.monotonic() - start
     try:
-        peak_mb = int(open(os.path.join(workdir, "time.txt")).read().split()[-1]) / 1024
+        fields = open(os.path.join(workdir, "time.txt")).read().split()[-3:]
+        peak_mb = int(fields[0]) / 1024
+        cpu = float(fields[1]) + float(fields[2])
     except (OSError, ValueError, IndexError):
-        peak_mb = float("nan")
-    status = "ok" if p.returncode == 0 else f"exit {p.returncode}: {p.stderr.decode()[-200:].strip()}"
-    return {"n": n, "status": status, "seconds": seconds, "peak_mb": peak_mb}
+        peak_mb, cpu = float("nan"), float("nan")
+    status = "ok" if p.returncode == 0 else f"exit {p.returncode}: {err.decode()[-200:].strip()}"
+    return {"n": n, "status": status, "seconds": seconds, "cpu_seconds": cpu, "peak_mb": peak_mb}
 
 
-def fitted_exponent(rows):
-    pts = [(math.log(r["n"]), math.log(r["seconds"])) for r in rows
-           if r.get("status") == "ok" and r["seconds"] > 0.05]
+def fitted_exponent(rows, key="seconds"):
+    pts = [(math.log(r["n"]), math.log(r[key])) for r in rows
+           if r.get("status") == "ok" and r.get(key, 0) > 0.05]
     if len(pts) < 2:
         return None
     mx = sum(x for x, _ in pts) / len(pts)
@@ -160,22 +171,25 @@ def main():
         return
     rows = []
     print(f"| {args.command} | {args.family} | symbols {args.symbols} |")
-    print("| N | time s | peak MB | status |\n|---:|---:|---:|---|")
+    print("| N | time s | CPU s | peak MB | status |\n|---:|---:|---:|---:|---|")
     with tempfile.TemporaryDirectory() as workdir:
         for n in sizes:
             r = run_case(args, n, workdir)
             rows.append(r)
             secs = f"{r['seconds']:.2f}" if "seconds" in r else "-"
+            cpu = f"{r['cpu_seconds']:.2f}" if "cpu_seconds" in r else "-"
             mem = f"{r['peak_mb']:.0f}" if "peak_mb" in r else "-"
-            print(f"| {n} | {secs} | {mem} | {r['status']} |", flush=True)
+            print(f"| {n} | {secs} | {cpu} | {mem} | {r['status']} |", flush=True)
             if r["status"] != "ok":
                 break  # larger cases take longer still
     k = fitted_exponent(rows)
-    print(f"fitted exponent (time ~ N^k, cases > 0.05 s): {'-' if k is None else f'{k:.2f}'}")
+    kc = fitted_exponent(rows, "cpu_seconds")
+    print(f"fitted exponent (time ~ N^k, cases > 0.05 s): wall {'-' if k is None else f'{k:.2f}'}, "
+          f"CPU {'-' if kc is None else f'{kc:.2f}'}")
     if args.json:
         with open(args.json, "a") as f:
             f.write(json.dumps({"command": args.command, "family": args.family, "symbols": args.symbols,
-                                "rows": rows, "exponent": k}) + "\n")
+                                "rows": rows, "exponent": k, "cpu_exponent": kc}) + "\n")
 
 
 if __name__ == "__main__":

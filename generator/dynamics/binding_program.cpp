@@ -16,23 +16,28 @@ BindingProgram::BindingProgram(const std::vector<symbol>& inputs, const exmap& p
     op.input = static_cast<int>(i);
     slot_of_symbol_.emplace(inputs[i], static_cast<int>(ops_.size()));
     ops_.push_back(op);
+    exact_.push_back(0);
   }
   for (const auto& [name, value] : parameters) {
     const ex v = value.evalf();
     if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
       throw std::invalid_argument("BindingProgram: a parameter value is not a real number");
-    slot_of_symbol_.emplace(name, constant(ex_to<numeric>(v).to_double()));
+    slot_of_symbol_.emplace(name, constant(value));
   }
   // A binding's slot is its expression's slot: later uses of the symbol read it.
   for (const auto& [name, value] : bindings) slot_of_symbol_[name] = compile(value);
   for (const ex& e : outputs) outputs_.push_back(compile(e));
 }
 
-int BindingProgram::constant(double v) {
+int BindingProgram::constant(const ex& exact) {
+  const ex v = exact.evalf();
+  if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
+    throw std::logic_error("BindingProgram: cannot reduce a subexpression to a number");
   Op op;
   op.kind = Op::Kind::constant;
-  op.value = v;
+  op.value = ex_to<numeric>(v).to_double();
   ops_.push_back(op);
+  exact_.push_back(exact);
   return static_cast<int>(ops_.size()) - 1;
 }
 
@@ -52,10 +57,7 @@ int BindingProgram::compile(const ex& e) {
 }
 
 int BindingProgram::compile_node(const ex& e) {
-  if (is_a<numeric>(e)) {
-    if (!ex_to<numeric>(e).is_real()) throw std::logic_error("BindingProgram: a complex constant");
-    return constant(ex_to<numeric>(e).to_double());
-  }
+  if (is_a<numeric>(e)) return constant(e);
   if (is_a<add>(e) || is_a<mul>(e)) {
     std::vector<int> args;
     args.reserve(e.nops());
@@ -66,6 +68,7 @@ int BindingProgram::compile_node(const ex& e) {
     op.count = static_cast<int>(args.size());
     operands_.insert(operands_.end(), args.begin(), args.end());
     ops_.push_back(op);
+    exact_.push_back(0);
     return static_cast<int>(ops_.size()) - 1;
   }
   if (is_a<power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_real()) {
@@ -82,13 +85,11 @@ int BindingProgram::compile_node(const ex& e) {
       op.value = exponent.to_double();
     }
     ops_.push_back(op);
+    exact_.push_back(exponent);
     return static_cast<int>(ops_.size()) - 1;
   }
   // Anything else (pi, cos of a parameter) must be a constant once the parameters are known.
-  const ex v = e.subs(parameters_).evalf();
-  if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
-    throw std::logic_error("BindingProgram: cannot reduce a subexpression to a number");
-  return constant(ex_to<numeric>(v).to_double());
+  return constant(e.subs(parameters_));
 }
 
 std::vector<double> BindingProgram::evaluate(const std::vector<double>& input_values) const {
@@ -124,6 +125,36 @@ std::vector<double> BindingProgram::evaluate(const std::vector<double>& input_va
     }
   }
   std::vector<double> out;
+  out.reserve(outputs_.size());
+  for (int s : outputs_) out.push_back(slot[static_cast<std::size_t>(s)]);
+  return out;
+}
+
+std::vector<ex> BindingProgram::evaluate_exact(const std::vector<ex>& input_values) const {
+  std::vector<ex> slot(ops_.size());
+  for (std::size_t i = 0; i < ops_.size(); ++i) {
+    const Op& op = ops_[i];
+    const int* a = operands_.data() + op.first;
+    switch (op.kind) {
+      case Op::Kind::constant: slot[i] = exact_[i]; break;
+      case Op::Kind::input: slot[i] = input_values.at(static_cast<std::size_t>(op.input)); break;
+      case Op::Kind::add: {
+        ex s = 0;
+        for (int k = 0; k < op.count; ++k) s += slot[a[k]];
+        slot[i] = s;
+        break;
+      }
+      case Op::Kind::mul: {
+        ex p = 1;
+        for (int k = 0; k < op.count; ++k) p *= slot[a[k]];
+        slot[i] = p;
+        break;
+      }
+      case Op::Kind::pow_int:
+      case Op::Kind::pow_real: slot[i] = pow(slot[a[0]], exact_[i]); break;
+    }
+  }
+  std::vector<ex> out;
   out.reserve(outputs_.size());
   for (int s : outputs_) out.push_back(slot[static_cast<std::size_t>(s)]);
   return out;

@@ -26,6 +26,9 @@ class BindingProgram {
                  const std::vector<GiNaC::ex>& outputs);
 
   std::vector<double> evaluate(const std::vector<double>& input_values) const;
+  // Exact arithmetic (rational points: zero tests of the recursion's outputs); GiNaC throws on
+  // a division by zero.
+  std::vector<GiNaC::ex> evaluate_exact(const std::vector<GiNaC::ex>& input_values) const;
   std::size_t size() const { return ops_.size(); }
 
  private:
@@ -38,10 +41,11 @@ class BindingProgram {
   };
   int compile(const GiNaC::ex& e);
   int compile_node(const GiNaC::ex& e);
-  int constant(double v);
+  int constant(const GiNaC::ex& exact);
   std::vector<Op> ops_;
   std::vector<int> operands_;
   std::vector<int> outputs_;
+  std::vector<GiNaC::ex> exact_;  // per op: the constant (constant), the exponent (pow_int, pow_real)
   GiNaC::exmap parameters_;
   std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> slot_of_symbol_;
   std::unordered_map<const GiNaC::basic*, int> slot_of_node_;

@@ -127,4 +127,22 @@ NumericDynamics RecursiveEvaluator::evaluate(const std::vector<double>& q, const
   return r;
 }
 
+RecursiveInertia::RecursiveInertia(const KinematicModel& model, bool with_base, const std::vector<symbol>& inputs) {
+  if (!spatial_recursions_apply(model)) throw std::invalid_argument("RecursiveInertia: needs a rigid serial chain");
+  std::vector<ex> twist;  // placeholders: H does not depend on the base twist
+  if (with_base)
+    for (int r = 0; r < (model.geometry == Geometry::planar ? 3 : 6); ++r) twist.push_back(symbol("nu_b" + std::to_string(r)));
+  SpatialRecursions crba(model, twist);
+  const matrix H = crba.inertia();
+  dimension_ = H.rows();
+  std::vector<ex> outputs;
+  for (unsigned i = 0; i < dimension_; ++i)
+    for (unsigned j = 0; j < dimension_; ++j) outputs.push_back(H(i, j));
+  program_ = std::make_unique<BindingProgram>(inputs, exmap{}, crba.bindings(), outputs);
+}
+
+std::vector<ex> RecursiveInertia::exact(const std::vector<ex>& input_values) const {
+  return program_->evaluate_exact(input_values);
+}
+
 }  // namespace recoverdyn

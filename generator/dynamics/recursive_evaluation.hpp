@@ -14,6 +14,7 @@
 #include "generator/description/robot_description.hpp"
 #include "generator/dynamics/binding_program.hpp"
 #include "generator/dynamics/numeric_evaluation.hpp"
+#include "generator/model/kinematic_model.hpp"
 #include "generator/symbolic/coordinates.hpp"
 
 #include <map>
@@ -38,6 +39,22 @@ class RecursiveEvaluator {
   std::unique_ptr<BindingProgram> program_;
   bool gravity_ = false;
   std::size_t base_angular_ = 0, base_linear_ = 0;  // free-floating base twist rows (0: fixed)
+};
+
+// H of a rigid chain (fixed base), or the full floating-base H (base twist first, planar vx, vy,
+// w; spatial v, w: the order of mass_matrix_blocks), compiled from the composite rigid body
+// algorithm: exact values at rational points in O(n^2) operations, where the base-frame
+// expression of H has O(n^3) nodes. For zero tests of H's entries (coupled joint pairs).
+class RecursiveInertia {
+ public:
+  // inputs: the symbols given values (the coordinates' c, s, q and the design parameters).
+  RecursiveInertia(const KinematicModel& model, bool with_base, const std::vector<GiNaC::symbol>& inputs);
+  unsigned dimension() const { return dimension_; }
+  std::vector<GiNaC::ex> exact(const std::vector<GiNaC::ex>& input_values) const;  // row-major
+
+ private:
+  unsigned dimension_ = 0;
+  std::unique_ptr<BindingProgram> program_;
 };
 
 }  // namespace recoverdyn

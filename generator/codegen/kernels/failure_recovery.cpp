@@ -4,10 +4,12 @@
 // |h_ij| < threshold sqrt(|h_ii h_jj|) (support/failure_recovery.inc), as in the runtime.
 #include "generator/codegen/kernels/families.hpp"
 #include "generator/codegen/numeric_blocks.hpp"
+#include "generator/dynamics/recursive_evaluation.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 
 #include <fmt/format.h>
 
+#include <memory>
 #include <random>
 
 namespace recoverdyn::codegen {
@@ -89,12 +91,22 @@ std::vector<FailurePair> coupled_pairs(const SymbolicDynamics& d, int points) {
   }
   std::vector<symbol> params = d.parameter_symbols();
   inputs.insert(inputs.end(), params.begin(), params.end());
+  // H (free-floating: with the base) exactly at rational points; from the composite rigid body
+  // algorithm where it applies (O(n^2) operations on the growing rationals instead of the
+  // O(n^3) nodes of the base-frame expression).
   const matrix& H = d.free_floating ? d.full_blocks.full : d.inertia;
-  std::vector<ex> entries;
-  for (unsigned i = 0; i < H.rows(); ++i)
-    for (unsigned j = 0; j < H.cols(); ++j) entries.push_back(H(i, j));
-  ExpressionTape tape(inputs, entries);
+  std::unique_ptr<RecursiveInertia> recursive;
+  std::unique_ptr<ExpressionTape> tape;
+  if (recursions_apply(d)) {
+    recursive = std::make_unique<RecursiveInertia>(d.kinematics, d.free_floating.has_value(), inputs);
+  } else {
+    std::vector<ex> entries;
+    for (unsigned i = 0; i < H.rows(); ++i)
+      for (unsigned j = 0; j < H.cols(); ++j) entries.push_back(H(i, j));
+    tape = std::make_unique<ExpressionTape>(inputs, entries);
+  }
   const int dim = static_cast<int>(H.rows()), nb = dim - n;
+  if (recursive && recursive->dimension() != H.rows()) throw std::logic_error("coupled_pairs: inertia dimensions differ");
 
   std::mt19937_64 rng(0x5eed);
   std::uniform_int_distribution<long> numerator(-(1L << 31), 1L << 31), denominator(1, 1L << 31);
@@ -111,7 +123,7 @@ std::vector<FailurePair> coupled_pairs(const SymbolicDynamics& d, int points) {
       values.push_back(random_rational());
     }
     for (std::size_t k = 0; k < params.size(); ++k) values.push_back(abs(random_rational()) + 1);
-    std::vector<ex> v = tape.evaluate_exact(values);
+    std::vector<ex> v = recursive ? recursive->exact(values) : tape->evaluate_exact(values);
     matrix M(dim, dim);
     for (int i = 0; i < dim; ++i)
       for (int j = 0; j < dim; ++j) M(i, j) = v[i * dim + j];
