@@ -22,18 +22,18 @@ std::optional<ex> quarter_turn(double angle) {
   return ex(numeric(static_cast<long>(k), 4) * GiNaC::Pi);
 }
 
-// ZYX angles (R = Rz(yaw) Ry(pitch) Rx(roll)) of a rotation given as doubles.
+// ZYX angles (R = Rz(yaw) Ry(pitch) Rx(roll)) of a rotation given as doubles, accurate to
+// rounding at every pitch. Yaw first; then pitch and roll from M = Rz(yaw)^T R = Ry(pitch)
+// Rx(roll), whose row 1 is (0, cos roll, -sin roll): whatever rounding yaw carries next to
+// pitch = +-pi/2 (where it is ill-conditioned), roll absorbs it and the three angles reproduce
+// R. (asin(-R20) would lose half the digits there, 1e-11 rad at 1.5708, and a gimbal-lock
+// test on |R20| near 1 snapped pitches up to 1e-6 rad away from +-pi/2.) Where cos(pitch)
+// vanishes to rounding, only roll -/+ yaw is defined and yaw = 0 is chosen.
 std::array<double, 3> rpy_of(const double r[3][3]) {
-  double roll, pitch, yaw;
-  if (std::abs(r[2][0]) >= 1 - 1e-12) {  // gimbal lock: yaw = 0 by choice
-    pitch = r[2][0] < 0 ? M_PI / 2 : -M_PI / 2;
-    yaw = 0;
-    roll = std::atan2(-r[1][2], r[1][1]);
-  } else {
-    pitch = -std::asin(r[2][0]);
-    roll = std::atan2(r[2][1], r[2][2]);
-    yaw = std::atan2(r[1][0], r[0][0]);
-  }
+  const double yaw = std::hypot(r[0][0], r[1][0]) < 1e-14 ? 0.0 : std::atan2(r[1][0], r[0][0]);
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  const double pitch = std::atan2(-r[2][0], cy * r[0][0] + sy * r[1][0]);
+  const double roll = std::atan2(sy * r[0][2] - cy * r[1][2], cy * r[1][1] - sy * r[0][1]);
   return {roll, pitch, yaw};
 }
 
