@@ -44,7 +44,7 @@ double potential_energy(const double* q, const Parameters& p = Parameters{});
 // Inertia matrix H(q) of H qdd + C qd (+ g) = tau (paper 1 eq. 1). Composite rigid body algorithm.
 //   q [7]: coordinates
 //   H [7 x 7]: joint-space inertia H(q), symmetric
-// Operations: 200 mul, 187 add, 0 div, 12 calls
+// Operations: 197 mul, 184 add, 0 div, 12 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b = C(q, qd) qd (paper 1 eq. 1). Recursive Newton-Euler with zero
@@ -60,7 +60,7 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [7]: coordinates
 //   qd [7]: rates
 //   C [7 x 7]: C(q, qd)
-// Operations: 1351 mul, 1603 add, 0 div, 12 calls
+// Operations: 1316 mul, 1538 add, 0 div, 12 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H(q) qd.
@@ -73,7 +73,7 @@ double kinetic_energy(const double* q, const double* qd, const Parameters& p = P
 //   q [7]: coordinates
 //   qd [7]: rates
 //   momentum_vector [7]: H qd
-// Operations: 249 mul, 229 add, 0 div, 12 calls
+// Operations: 246 mul, 226 add, 0 div, 12 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // H(q) and h = C(q, qd) qd (+ g + spring + damping forces) at one state, one program (tau = H qdd +
@@ -83,7 +83,7 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [7]: rates
 //   H [7 x 7]: H(q), symmetric
 //   h [7]: C(q, qd) qd (+ g + spring + damping forces)
-// Operations: 596 mul, 488 add, 0 div, 12 calls
+// Operations: 593 mul, 485 add, 0 div, 12 calls
 void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
 
 // h = C(q, qd) qd (+ g + spring + damping forces), the inverse dynamics at qdd = 0: recursive
@@ -109,7 +109,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [7]: rates
 //   tau [7]: generalized forces
 //   qdd [7]: accelerations
-// Operations: 736 mul, 593 add, 14 div, 12 calls
+// Operations: 733 mul, 590 add, 14 div, 12 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (fixed base: world).
@@ -139,7 +139,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -154,7 +154,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -177,7 +177,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -192,7 +192,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -215,7 +215,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -230,7 +230,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -253,7 +253,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -268,7 +268,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -291,7 +291,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -306,7 +306,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -329,7 +329,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q7 sacrificed: tau~ =
@@ -344,7 +344,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q1 through the coupling
@@ -367,7 +367,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -382,7 +382,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -405,7 +405,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -420,7 +420,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -443,7 +443,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -458,7 +458,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -481,7 +481,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -496,7 +496,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -519,7 +519,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -534,7 +534,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -557,7 +557,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q7 sacrificed: tau~ =
@@ -572,7 +572,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q2 through the coupling
@@ -595,7 +595,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -610,7 +610,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -633,7 +633,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -648,7 +648,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -671,7 +671,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -686,7 +686,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -709,7 +709,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -724,7 +724,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -747,7 +747,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -762,7 +762,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -785,7 +785,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q7 sacrificed: tau~ =
@@ -800,7 +800,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q3 through the coupling
@@ -823,7 +823,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -838,7 +838,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -861,7 +861,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -876,7 +876,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -899,7 +899,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -914,7 +914,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -937,7 +937,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -952,7 +952,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -975,7 +975,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -990,7 +990,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -1013,7 +1013,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q7 sacrificed: tau~ =
@@ -1028,7 +1028,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q4 through the coupling
@@ -1051,7 +1051,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -1066,7 +1066,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -1089,7 +1089,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -1104,7 +1104,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1127,7 +1127,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -1142,7 +1142,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1165,7 +1165,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -1180,7 +1180,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1203,7 +1203,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
@@ -1218,7 +1218,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1241,7 +1241,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q7 sacrificed: tau~ =
@@ -1256,7 +1256,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q5 through the coupling
@@ -1279,7 +1279,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1294,7 +1294,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1317,7 +1317,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1332,7 +1332,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1355,7 +1355,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1370,7 +1370,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1393,7 +1393,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1408,7 +1408,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1431,7 +1431,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
@@ -1446,7 +1446,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling
@@ -1469,7 +1469,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q7 sacrificed: tau~ =
@@ -1484,7 +1484,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q6 through the coupling
@@ -1507,7 +1507,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q1 sacrificed: tau~ =
@@ -1522,7 +1522,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q7 through the coupling
@@ -1545,7 +1545,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q2 sacrificed: tau~ =
@@ -1560,7 +1560,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q7 through the coupling
@@ -1583,7 +1583,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q3 sacrificed: tau~ =
@@ -1598,7 +1598,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q7 through the coupling
@@ -1621,7 +1621,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q4 sacrificed: tau~ =
@@ -1636,7 +1636,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q7 through the coupling
@@ -1659,7 +1659,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q5 sacrificed: tau~ =
@@ -1674,7 +1674,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q7 through the coupling
@@ -1697,7 +1697,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 640 mul, 530 add, 6 div, 13 calls
+// Operations: 637 mul, 527 add, 6 div, 13 calls
 Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q6 sacrificed: tau~ =
@@ -1712,7 +1712,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 688 mul, 578 add, 6 div, 13 calls
+// Operations: 685 mul, 575 add, 6 div, 13 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q7 through the coupling

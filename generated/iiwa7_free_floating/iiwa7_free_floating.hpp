@@ -36,7 +36,7 @@ struct Parameters {
 // velocity and base angular velocity in the base frame), then the joints.
 //   q [7]: coordinates
 //   Hf [13 x 13]: full inertia, symmetric
-// Operations: 325 mul, 289 add, 0 div, 14 calls
+// Operations: 321 mul, 284 add, 0 div, 14 calls
 void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Parameters{});
 
 // Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum,
@@ -44,7 +44,7 @@ void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Paramet
 // closed form through the system CM (H*_ij = h_ij - f_i . f_j / M - n~_i^T I_cm^-1 n~_j).
 //   q [7]: coordinates
 //   H [7 x 7]: joint-space inertia H(q), symmetric
-// Operations: 575 mul, 498 add, 3 div, 14 calls
+// Operations: 567 mul, 493 add, 3 div, 14 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
@@ -62,20 +62,20 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [7]: coordinates
 //   qd [7]: rates
 //   C [7 x 7]: C*(q, qd)
-// Operations: 6409 mul, 6578 add, 2 div, 14 calls
+// Operations: 6355 mul, 6468 add, 2 div, 14 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [7]: coordinates
 //   qd [7]: rates
-// Operations: 673 mul, 596 add, 3 div, 14 calls
+// Operations: 665 mul, 591 add, 3 div, 14 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [7]: coordinates
 //   qd [7]: rates
 //   momentum_vector [7]: H* qd
-// Operations: 624 mul, 547 add, 3 div, 14 calls
+// Operations: 616 mul, 542 add, 3 div, 14 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -84,14 +84,14 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [7]: rates
 //   omega0 [3]: base angular velocity
 //   v0 [3]: base CM velocity
-// Operations: 742 mul, 686 add, 2 div, 14 calls
+// Operations: 738 mul, 681 add, 2 div, 14 calls
 void base_velocity(const double* q, const double* qd, double* omega0, double* v0, const Parameters& p = Parameters{});
 
 // Generalized Jacobian of the free-floating system: end-effector velocity (base-frame components,
 // inertial) per joint rate at zero momentum, J* = J + [1, -[r_ee]x] (-H_bb^-1 H_bq).
 //   q [7]: coordinates
 //   J [3 x 7]: J*
-// Operations: 1049 mul, 865 add, 2 div, 26 calls
+// Operations: 1045 mul, 852 add, 2 div, 26 calls
 void generalized_jacobian(const double* q, double* J, const Parameters& p = Parameters{});
 
 // Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the
@@ -106,7 +106,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [7]: rates
 //   H [7 x 7]: H(q), symmetric
 //   h [7]: C(q, qd) qd (+ g + spring + damping forces)
-// Operations: 1238 mul, 1015 add, 3 div, 14 calls
+// Operations: 1230 mul, 1010 add, 3 div, 14 calls
 void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
 
 // h = C(q, qd) qd (the inverse dynamics at qdd = 0).
@@ -130,7 +130,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [7]: rates
 //   tau [7]: generalized forces
 //   qdd [7]: accelerations
-// Operations: 1378 mul, 1120 add, 17 div, 14 calls
+// Operations: 1370 mul, 1115 add, 17 div, 14 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).
@@ -160,7 +160,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -175,7 +175,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -198,7 +198,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -213,7 +213,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -236,7 +236,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -251,7 +251,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -274,7 +274,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -289,7 +289,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -312,7 +312,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -327,7 +327,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -350,7 +350,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q7 sacrificed: tau~ =
@@ -365,7 +365,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q1 through the coupling
@@ -388,7 +388,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -403,7 +403,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -426,7 +426,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -441,7 +441,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -464,7 +464,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -479,7 +479,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -502,7 +502,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -517,7 +517,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -540,7 +540,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -555,7 +555,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -578,7 +578,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q7 sacrificed: tau~ =
@@ -593,7 +593,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q2 through the coupling
@@ -616,7 +616,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -631,7 +631,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -654,7 +654,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -669,7 +669,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -692,7 +692,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -707,7 +707,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -730,7 +730,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -745,7 +745,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -768,7 +768,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -783,7 +783,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -806,7 +806,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q7 sacrificed: tau~ =
@@ -821,7 +821,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q3 through the coupling
@@ -844,7 +844,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -859,7 +859,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -882,7 +882,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -897,7 +897,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -920,7 +920,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -935,7 +935,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -958,7 +958,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -973,7 +973,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -996,7 +996,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -1011,7 +1011,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -1034,7 +1034,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q7 sacrificed: tau~ =
@@ -1049,7 +1049,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q4 through the coupling
@@ -1072,7 +1072,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -1087,7 +1087,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -1110,7 +1110,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -1125,7 +1125,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1148,7 +1148,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -1163,7 +1163,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1186,7 +1186,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -1201,7 +1201,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1224,7 +1224,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
@@ -1239,7 +1239,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1262,7 +1262,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q7 sacrificed: tau~ =
@@ -1277,7 +1277,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q5 through the coupling
@@ -1300,7 +1300,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1315,7 +1315,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1338,7 +1338,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1353,7 +1353,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1376,7 +1376,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1391,7 +1391,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1414,7 +1414,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1429,7 +1429,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1452,7 +1452,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
@@ -1467,7 +1467,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling
@@ -1490,7 +1490,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q7 sacrificed: tau~ =
@@ -1505,7 +1505,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q7(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q7(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q7 acts on the failed joint q6 through the coupling
@@ -1528,7 +1528,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q7(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q1 sacrificed: tau~ =
@@ -1543,7 +1543,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q1(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q7 through the coupling
@@ -1566,7 +1566,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q1(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q2 sacrificed: tau~ =
@@ -1581,7 +1581,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q2(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q7 through the coupling
@@ -1604,7 +1604,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q2(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q3 sacrificed: tau~ =
@@ -1619,7 +1619,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q3(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q7 through the coupling
@@ -1642,7 +1642,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q3(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q4 sacrificed: tau~ =
@@ -1657,7 +1657,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q4(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q7 through the coupling
@@ -1680,7 +1680,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q4(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q5 sacrificed: tau~ =
@@ -1695,7 +1695,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q5(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q7 through the coupling
@@ -1718,7 +1718,7 @@ void pd_failure_recovery_torque_failed_q7_acting_q5(const double* q, const doubl
 //   H_reduced [6 x 6]: H~ (not symmetric)
 //   C_reduced [6]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1282 mul, 1057 add, 9 div, 15 calls
+// Operations: 1274 mul, 1052 add, 9 div, 15 calls
 Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q7 failed and q6 sacrificed: tau~ =
@@ -1733,7 +1733,7 @@ Status reduced_dynamics_failed_q7_sacrificed_q6(const double* q, const double* q
 //   kd [6]: diagonal of Kd
 //   tau [7]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 1330 mul, 1105 add, 9 div, 15 calls
+// Operations: 1322 mul, 1100 add, 9 div, 15 calls
 Status failure_recovery_torque_failed_q7_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q7 through the coupling

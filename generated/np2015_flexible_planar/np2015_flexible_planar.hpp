@@ -96,7 +96,7 @@ void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{})
 //   q [4]: coordinates
 //   qd [4]: rates
 //   b [4]: C*(q, qd) qd
-// Operations: 453 mul, 278 add, 2 div, 4 calls
+// Operations: 453 mul, 276 add, 2 div, 4 calls
 void bias(const double* q, const double* qd, double* b, const Parameters& p = Parameters{});
 
 // Coriolis matrix of the free-floating system, C*_ij = sum_k c*_ijk qd_k with the Christoffel
@@ -155,14 +155,14 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [4]: rates
 //   H [4 x 4]: H(q), symmetric
 //   h [4]: C(q, qd) qd (+ g + spring + damping forces)
-// Operations: 457 mul, 290 add, 2 div, 4 calls
+// Operations: 457 mul, 288 add, 2 div, 4 calls
 void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
 
 // h = C(q, qd) qd (+ g + spring + damping forces) (the inverse dynamics at qdd = 0).
 //   q [4]: coordinates
 //   qd [4]: rates
 //   h [4]: C(q, qd) qd (+ g + spring + damping forces)
-// Operations: 457 mul, 290 add, 2 div, 4 calls
+// Operations: 457 mul, 288 add, 2 div, 4 calls
 void nonlinear_effects(const double* q, const double* qd, double* h, const Parameters& p = Parameters{});
 
 // Generalized forces tau = H(q) qdd + C(q, qd) qd (+ g + spring + damping forces).
@@ -170,7 +170,7 @@ void nonlinear_effects(const double* q, const double* qd, double* h, const Param
 //   qd [4]: rates
 //   qdd [4]: accelerations
 //   tau [4]: generalized forces
-// Operations: 473 mul, 306 add, 2 div, 4 calls
+// Operations: 473 mul, 304 add, 2 div, 4 calls
 void inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const Parameters& p = Parameters{});
 
 // Accelerations qdd = H^-1 (tau - C qd - forces) by an emitted L D L^T of H (no heap).
@@ -179,7 +179,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [4]: rates
 //   tau [4]: generalized forces
 //   qdd [4]: accelerations
-// Operations: 491 mul, 316 add, 10 div, 4 calls
+// Operations: 491 mul, 314 add, 10 div, 4 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).

@@ -55,14 +55,14 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [3]: coordinates
 //   qd [3]: rates
 //   C [3 x 3]: C(q, qd)
-// Operations: 128 mul, 147 add, 0 div, 4 calls
+// Operations: 127 mul, 145 add, 0 div, 4 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Christoffel symbols of the first kind c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i) (paper 1
 // eq. 8, h_imk), at gamma[(i * dof + j) * dof + k].
 //   q [3]: coordinates
 //   gamma [9 x 3]: c_ijk
-// Operations: 101 mul, 120 add, 0 div, 4 calls
+// Operations: 100 mul, 118 add, 0 div, 4 calls
 void christoffel(const double* q, double* gamma, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H(q) qd.

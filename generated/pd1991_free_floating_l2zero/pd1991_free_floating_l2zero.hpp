@@ -47,7 +47,7 @@ struct Parameters {
 // velocity and base angular velocity in the base frame), then the joints.
 //   q [2]: coordinates
 //   Hf [5 x 5]: full inertia, symmetric
-// Operations: 25 mul, 22 add, 0 div, 4 calls
+// Operations: 25 mul, 21 add, 0 div, 4 calls
 void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Parameters{});
 
 // Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum,
@@ -55,7 +55,7 @@ void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Paramet
 // closed form through the system CM (H*_ij = h_ij - f_i . f_j / M - n~_i^T I_cm^-1 n~_j).
 //   q [2]: coordinates
 //   H [2 x 2]: joint-space inertia H(q), symmetric
-// Operations: 50 mul, 37 add, 2 div, 4 calls
+// Operations: 47 mul, 36 add, 2 div, 4 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
@@ -73,27 +73,27 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [2]: coordinates
 //   qd [2]: rates
 //   C [2 x 2]: C*(q, qd)
-// Operations: 147 mul, 142 add, 2 div, 4 calls
+// Operations: 147 mul, 139 add, 2 div, 4 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Christoffel symbols of H*: c_ijk = 1/2 (dh_ij/dq_k + dh_ik/dq_j - dh_jk/dq_i) (paper 1 eq. 8), at
 // gamma[(i * dof + j) * dof + k].
 //   q [2]: coordinates
 //   gamma [4 x 2]: c_ijk
-// Operations: 139 mul, 134 add, 2 div, 4 calls
+// Operations: 139 mul, 131 add, 2 div, 4 calls
 void christoffel(const double* q, double* gamma, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [2]: coordinates
 //   qd [2]: rates
-// Operations: 58 mul, 45 add, 2 div, 4 calls
+// Operations: 55 mul, 44 add, 2 div, 4 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [2]: coordinates
 //   qd [2]: rates
 //   momentum_vector [2]: H* qd
-// Operations: 54 mul, 41 add, 2 div, 4 calls
+// Operations: 51 mul, 40 add, 2 div, 4 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -102,14 +102,14 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [2]: rates
 //   omega0 [1]: base angular velocity
 //   v0 [2]: base CM velocity
-// Operations: 59 mul, 47 add, 2 div, 4 calls
+// Operations: 59 mul, 46 add, 2 div, 4 calls
 void base_velocity(const double* q, const double* qd, double* omega0, double* v0, const Parameters& p = Parameters{});
 
 // Generalized Jacobian of the free-floating system: end-effector velocity (base-frame components,
 // inertial) per joint rate at zero momentum, J* = J + [1, -[r_ee]x] (-H_bb^-1 H_bq).
 //   q [2]: coordinates
 //   J [3 x 2]: J*
-// Operations: 79 mul, 67 add, 2 div, 8 calls
+// Operations: 79 mul, 66 add, 2 div, 8 calls
 void generalized_jacobian(const double* q, double* J, const Parameters& p = Parameters{});
 
 // Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the
@@ -124,7 +124,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [2]: rates
 //   H [2 x 2]: H(q), symmetric
 //   h [2]: C(q, qd) qd (+ g + spring + damping forces)
-// Operations: 111 mul, 75 add, 2 div, 4 calls
+// Operations: 108 mul, 74 add, 2 div, 4 calls
 void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
 
 // h = C(q, qd) qd (the inverse dynamics at qdd = 0).
@@ -148,7 +148,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [2]: rates
 //   tau [2]: generalized forces
 //   qdd [2]: accelerations
-// Operations: 116 mul, 80 add, 6 div, 4 calls
+// Operations: 113 mul, 79 add, 6 div, 4 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).
@@ -178,7 +178,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 115 mul, 77 add, 3 div, 5 calls
+// Operations: 112 mul, 76 add, 3 div, 5 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -192,7 +192,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 118 mul, 80 add, 3 div, 5 calls
+// Operations: 115 mul, 79 add, 3 div, 5 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -215,7 +215,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [1]: H~ (not symmetric)
 //   C_reduced [1]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 115 mul, 77 add, 3 div, 5 calls
+// Operations: 112 mul, 76 add, 3 div, 5 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -229,7 +229,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [1]: diagonal of Kd
 //   tau [2]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 118 mul, 80 add, 3 div, 5 calls
+// Operations: 115 mul, 79 add, 3 div, 5 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling

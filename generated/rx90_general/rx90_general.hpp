@@ -131,7 +131,7 @@ double potential_energy(const double* q, const Parameters& p = Parameters{});
 // Inertia matrix H(q) of H qdd + C qd (+ g) = tau (paper 1 eq. 1). Composite rigid body algorithm.
 //   q [6]: coordinates
 //   H [6 x 6]: joint-space inertia H(q), symmetric
-// Operations: 161 mul, 143 add, 0 div, 10 calls
+// Operations: 160 mul, 139 add, 0 div, 10 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b = C(q, qd) qd (paper 1 eq. 1). Recursive Newton-Euler with zero
@@ -147,7 +147,7 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [6]: coordinates
 //   qd [6]: rates
 //   C [6 x 6]: C(q, qd)
-// Operations: 878 mul, 1039 add, 0 div, 10 calls
+// Operations: 855 mul, 997 add, 0 div, 10 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H(q) qd.
@@ -160,7 +160,7 @@ double kinetic_energy(const double* q, const double* qd, const Parameters& p = P
 //   q [6]: coordinates
 //   qd [6]: rates
 //   momentum_vector [6]: H qd
-// Operations: 197 mul, 173 add, 0 div, 10 calls
+// Operations: 196 mul, 169 add, 0 div, 10 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // H(q) and h = C(q, qd) qd (+ g + spring + damping forces) at one state, one program (tau = H qdd +
@@ -170,7 +170,7 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [6]: rates
 //   H [6 x 6]: H(q), symmetric
 //   h [6]: C(q, qd) qd (+ g + spring + damping forces)
-// Operations: 477 mul, 398 add, 0 div, 10 calls
+// Operations: 476 mul, 394 add, 0 div, 10 calls
 void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
 
 // h = C(q, qd) qd (+ g + spring + damping forces), the inverse dynamics at qdd = 0: recursive
@@ -206,7 +206,7 @@ void inverse_dynamics_with_drives(const double* q, const double* qd, const doubl
 //   qd [6]: rates
 //   tau [6]: generalized forces
 //   qdd [6]: accelerations
-// Operations: 572 mul, 469 add, 12 div, 10 calls
+// Operations: 571 mul, 465 add, 12 div, 10 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (fixed base: world).
@@ -218,7 +218,7 @@ void end_effector(const double* q, double* x, const Parameters& p = Parameters{}
 // Linear Jacobian of the end effector, base frame, base at rest (3 x dof).
 //   q [6]: coordinates
 //   J [3 x 6]: dx/dq
-// Operations: 30 mul, 9 add, 0 div, 6 calls
+// Operations: 30 mul, 8 add, 0 div, 6 calls
 void end_effector_jacobian(const double* q, double* J, const Parameters& p = Parameters{});
 
 // Origins of the link frames in the base frame (link_count x 3).
@@ -236,7 +236,7 @@ void link_origins(const double* q, double* origins, const Parameters& p = Parame
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q2 sacrificed: tau~ =
@@ -250,7 +250,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q1 through the coupling
@@ -273,7 +273,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q3 sacrificed: tau~ =
@@ -287,7 +287,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q1 through the coupling
@@ -310,7 +310,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q4 sacrificed: tau~ =
@@ -324,7 +324,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q1 through the coupling
@@ -347,7 +347,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q5 sacrificed: tau~ =
@@ -361,7 +361,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q1 through the coupling
@@ -384,7 +384,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q1 failed and q6 sacrificed: tau~ =
@@ -398,7 +398,7 @@ Status reduced_dynamics_failed_q1_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q1_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q1 through the coupling
@@ -421,7 +421,7 @@ void pd_failure_recovery_torque_failed_q1_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q1 sacrificed: tau~ =
@@ -435,7 +435,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q2 through the coupling
@@ -458,7 +458,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q3 sacrificed: tau~ =
@@ -472,7 +472,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q2 through the coupling
@@ -495,7 +495,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q4 sacrificed: tau~ =
@@ -509,7 +509,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q2 through the coupling
@@ -532,7 +532,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q5 sacrificed: tau~ =
@@ -546,7 +546,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q2 through the coupling
@@ -569,7 +569,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q2 failed and q6 sacrificed: tau~ =
@@ -583,7 +583,7 @@ Status reduced_dynamics_failed_q2_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q2_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q2 through the coupling
@@ -606,7 +606,7 @@ void pd_failure_recovery_torque_failed_q2_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q1 sacrificed: tau~ =
@@ -620,7 +620,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q3 through the coupling
@@ -643,7 +643,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q2 sacrificed: tau~ =
@@ -657,7 +657,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q3 through the coupling
@@ -680,7 +680,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q4 sacrificed: tau~ =
@@ -694,7 +694,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q3 through the coupling
@@ -717,7 +717,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q5 sacrificed: tau~ =
@@ -731,7 +731,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q3 through the coupling
@@ -754,7 +754,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q3 failed and q6 sacrificed: tau~ =
@@ -768,7 +768,7 @@ Status reduced_dynamics_failed_q3_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q3_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q3 through the coupling
@@ -791,7 +791,7 @@ void pd_failure_recovery_torque_failed_q3_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q1 sacrificed: tau~ =
@@ -805,7 +805,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q4 through the coupling
@@ -828,7 +828,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q2 sacrificed: tau~ =
@@ -842,7 +842,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q4 through the coupling
@@ -865,7 +865,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q3 sacrificed: tau~ =
@@ -879,7 +879,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q4 through the coupling
@@ -902,7 +902,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q5 sacrificed: tau~ =
@@ -916,7 +916,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q4 through the coupling
@@ -939,7 +939,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q5(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q4 failed and q6 sacrificed: tau~ =
@@ -953,7 +953,7 @@ Status reduced_dynamics_failed_q4_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q4_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q4 through the coupling
@@ -976,7 +976,7 @@ void pd_failure_recovery_torque_failed_q4_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q1 sacrificed: tau~ =
@@ -990,7 +990,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q5 through the coupling
@@ -1013,7 +1013,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q2 sacrificed: tau~ =
@@ -1027,7 +1027,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q5 through the coupling
@@ -1050,7 +1050,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q3 sacrificed: tau~ =
@@ -1064,7 +1064,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q5 through the coupling
@@ -1087,7 +1087,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q4 sacrificed: tau~ =
@@ -1101,7 +1101,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q5 through the coupling
@@ -1124,7 +1124,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q5 failed and q6 sacrificed: tau~ =
@@ -1138,7 +1138,7 @@ Status reduced_dynamics_failed_q5_sacrificed_q6(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q5_sacrificed_q6(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q6 acts on the failed joint q5 through the coupling
@@ -1161,7 +1161,7 @@ void pd_failure_recovery_torque_failed_q5_acting_q6(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q1 sacrificed: tau~ =
@@ -1175,7 +1175,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q1(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q1(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q1 acts on the failed joint q6 through the coupling
@@ -1198,7 +1198,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q1(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q2 sacrificed: tau~ =
@@ -1212,7 +1212,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q2(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q2(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q2 acts on the failed joint q6 through the coupling
@@ -1235,7 +1235,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q2(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q3 sacrificed: tau~ =
@@ -1249,7 +1249,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q3(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q3(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q3 acts on the failed joint q6 through the coupling
@@ -1272,7 +1272,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q3(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q4 sacrificed: tau~ =
@@ -1286,7 +1286,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q4(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q4(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q4 acts on the failed joint q6 through the coupling
@@ -1309,7 +1309,7 @@ void pd_failure_recovery_torque_failed_q6_acting_q4(const double* q, const doubl
 //   H_reduced [5 x 5]: H~ (not symmetric)
 //   C_reduced [5]: C~
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 509 mul, 428 add, 5 div, 11 calls
+// Operations: 508 mul, 424 add, 5 div, 11 calls
 Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* qd, double* H_reduced, double* C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Failure-recovery computed torque (paper 1 eq. 12) with joint q6 failed and q5 sacrificed: tau~ =
@@ -1323,7 +1323,7 @@ Status reduced_dynamics_failed_q6_sacrificed_q5(const double* q, const double* q
 //   kd [5]: diagonal of Kd
 //   tau [6]: joint torques
 //   singular_threshold: |h_ij| below it times sqrt(|h_ii h_jj|): Status::singular, zeros
-// Operations: 544 mul, 463 add, 5 div, 11 calls
+// Operations: 543 mul, 459 add, 5 div, 11 calls
 Status failure_recovery_torque_failed_q6_sacrificed_q5(const double* q, const double* qd, const double* z_des, const double* kp, const double* kd, double* tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold);
 
 // Simple PD law of paper 1 eq. (23): joint q5 acts on the failed joint q6 through the coupling

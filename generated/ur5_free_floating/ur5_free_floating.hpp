@@ -40,7 +40,7 @@ struct Parameters {
 // velocity and base angular velocity in the base frame), then the joints.
 //   q [6]: coordinates
 //   Hf [12 x 12]: full inertia, symmetric
-// Operations: 232 mul, 200 add, 0 div, 12 calls
+// Operations: 228 mul, 196 add, 0 div, 12 calls
 void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Parameters{});
 
 // Joint-space inertia of the free-floating system H* = H_qq - H_bq^T H_bb^-1 H_bq (zero momentum,
@@ -48,7 +48,7 @@ void full_mass_matrix(const double* q, double* Hf, const Parameters& p = Paramet
 // closed form through the system CM (H*_ij = h_ij - f_i . f_j / M - n~_i^T I_cm^-1 n~_j).
 //   q [6]: coordinates
 //   H [6 x 6]: joint-space inertia H(q), symmetric
-// Operations: 429 mul, 361 add, 3 div, 12 calls
+// Operations: 421 mul, 357 add, 3 div, 12 calls
 void mass_matrix(const double* q, double* H, const Parameters& p = Parameters{});
 
 // Velocity-product vector b* = C*(q, qd) qd of the free-floating system (zero momentum).
@@ -66,20 +66,20 @@ void bias(const double* q, const double* qd, double* b, const Parameters& p = Pa
 //   q [6]: coordinates
 //   qd [6]: rates
 //   C [6 x 6]: C*(q, qd)
-// Operations: 4259 mul, 4406 add, 2 div, 12 calls
+// Operations: 4168 mul, 4325 add, 2 div, 12 calls
 void coriolis_matrix(const double* q, const double* qd, double* C, const Parameters& p = Parameters{});
 
 // Kinetic energy T = 1/2 qd^T H*(q) qd (zero momentum).
 //   q [6]: coordinates
 //   qd [6]: rates
-// Operations: 501 mul, 433 add, 3 div, 12 calls
+// Operations: 493 mul, 429 add, 3 div, 12 calls
 double kinetic_energy(const double* q, const double* qd, const Parameters& p = Parameters{});
 
 // Generalized momentum dT/dqd = H*(q) qd.
 //   q [6]: coordinates
 //   qd [6]: rates
 //   momentum_vector [6]: H* qd
-// Operations: 465 mul, 397 add, 3 div, 12 calls
+// Operations: 457 mul, 393 add, 3 div, 12 calls
 void momentum(const double* q, const double* qd, double* momentum_vector, const Parameters& p = Parameters{});
 
 // Base twist from momentum conservation (zero momentum): nu_b = -H_bb^-1 H_bq qd; omega0 is the
@@ -88,14 +88,14 @@ void momentum(const double* q, const double* qd, double* momentum_vector, const 
 //   qd [6]: rates
 //   omega0 [3]: base angular velocity
 //   v0 [3]: base CM velocity
-// Operations: 577 mul, 525 add, 2 div, 12 calls
+// Operations: 573 mul, 521 add, 2 div, 12 calls
 void base_velocity(const double* q, const double* qd, double* omega0, double* v0, const Parameters& p = Parameters{});
 
 // Generalized Jacobian of the free-floating system: end-effector velocity (base-frame components,
 // inertial) per joint rate at zero momentum, J* = J + [1, -[r_ee]x] (-H_bb^-1 H_bq).
 //   q [6]: coordinates
 //   J [3 x 6]: J*
-// Operations: 807 mul, 700 add, 2 div, 22 calls
+// Operations: 803 mul, 682 add, 2 div, 22 calls
 void generalized_jacobian(const double* q, double* J, const Parameters& p = Parameters{});
 
 // Base CM relative to the system CM, base frame: -(sum_k m_k com_k) / M (the base CM is the
@@ -110,7 +110,7 @@ void base_cm_from_system_cm(const double* q, double* r, const Parameters& p = Pa
 //   qd [6]: rates
 //   H [6 x 6]: H(q), symmetric
 //   h [6]: C(q, qd) qd (+ g + spring + damping forces)
-// Operations: 963 mul, 757 add, 3 div, 12 calls
+// Operations: 955 mul, 753 add, 3 div, 12 calls
 void dynamics(const double* q, const double* qd, double* H, double* h, const Parameters& p = Parameters{});
 
 // h = C(q, qd) qd (the inverse dynamics at qdd = 0).
@@ -134,7 +134,7 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 //   qd [6]: rates
 //   tau [6]: generalized forces
 //   qdd [6]: accelerations
-// Operations: 1058 mul, 828 add, 15 div, 12 calls
+// Operations: 1050 mul, 824 add, 15 div, 12 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
 // End-effector position in the base frame (origin at the base CM).

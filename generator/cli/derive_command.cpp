@@ -49,7 +49,7 @@ class Presenter {
   }
   std::string show(const GiNaC::ex& e) const {
     ExpressionTape tape(inputs_, {e});
-    std::size_t nodes = tape.size() - inputs_.size();
+    std::size_t nodes = tape.node_count();  // not size(): that depends on GiNaC's sign choices
     bool rational = false;
     for (const auto& op : tape.ops()) rational = rational || (op.kind == TapeOp::Kind::pow && op.exponent < 0);
     if (!rational && nodes <= max_nodes_ / 2) return print(canon_.canonical(e));

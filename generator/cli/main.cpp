@@ -1,7 +1,6 @@
 // recoverdyn: symbolic dynamics, exact failure-recoverability analysis and code generation
 // for space manipulators. Each subcommand lives in its own *_command.cpp.
 #include "generator/cli/cli_common.hpp"
-#include "generator/cli/deterministic_process.hpp"
 #include "support/input_error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -10,7 +9,6 @@
 
 int main(int argc, char** argv) {
   using namespace recoverdyn;
-  cli::run_without_address_randomization();  // same input, same bytes out (derive, analyze, generate)
   CLI::App app{"recoverdyn - failure-recovery dynamics for space manipulators"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "recoverdyn 0.1.0");

@@ -270,6 +270,9 @@ StraightLineProgram::CanonicalRef StraightLineProgram::canonical(const Ref& r) {
 }
 
 StraightLineProgram::CanonicalRef StraightLineProgram::intern(CanonicalNode n) {
+  // A flipped sum negates its constant, and -0.0 has other bits than 0.0: without this an equal
+  // sum would get another key whenever GiNaC happened to hand it over with the other sign.
+  if (n.constant == 0) n.constant = 0.0;
   std::uint64_t key = mix(static_cast<std::uint64_t>(n.kind) + 1, text_hash(n.input_expression));
   key = mix(mix(key, bits(n.coefficient)), bits(n.constant));
   for (int f : n.factors) key = mix(key, canonical_[f].key);
@@ -467,62 +470,6 @@ std::string StraightLineProgram::canonical_expression(const CanonicalNode& n, Op
     }
     default: return n.name;
   }
-}
-
-std::string StraightLineProgram::reference_text(const Ref& r) const {
-  if (r.node < 0) {
-    std::string lit = double_literal(std::fabs(r.literal));
-    return r.literal < 0 ? "-" + lit : lit;
-  }
-  return (r.negated ? "-" : "") + nodes_[r.node].name;
-}
-
-std::string StraightLineProgram::node_expression(const Node& n, OperationCount& cost) const {
-  std::string text;
-  switch (n.kind) {
-    case Node::Kind::input: return n.name;
-    case Node::Kind::product: {
-      if (n.coefficient != 1) {
-        text = double_literal(n.coefficient);
-        cost.multiplications += 1;
-      }
-      for (std::size_t i = 0; i < n.factors.size(); ++i) {
-        if (!text.empty()) text += " * ";
-        text += nodes_[n.factors[i]].name;
-      }
-      cost.multiplications += static_cast<long>(n.factors.size()) - 1;
-      return text;
-    }
-    case Node::Kind::binding:
-    case Node::Kind::alias: return n.name;
-    case Node::Kind::copy: return reference_text(n.value);
-    case Node::Kind::reciprocal_power:
-      cost.divisions += 1;
-      return "1.0 / " + nodes_[n.factors[0]].name;
-    case Node::Kind::sum: {
-      // Start with an added term when there is one: "a - b", not "-b + a".
-      std::vector<std::pair<int, bool>> terms = n.terms;
-      for (std::size_t i = 0; i < terms.size(); ++i)
-        if (!terms[i].second) {
-          std::rotate(terms.begin(), terms.begin() + static_cast<long>(i), terms.begin() + static_cast<long>(i) + 1);
-          break;
-        }
-      for (std::size_t i = 0; i < terms.size(); ++i) {
-        const std::string& name = nodes_[terms[i].first].name;
-        if (i == 0)
-          text = (terms[i].second ? "-" : "") + name;
-        else
-          text += (terms[i].second ? " - " : " + ") + name;
-      }
-      cost.additions += static_cast<long>(terms.size()) - 1;
-      if (n.constant != 0) {
-        text += (n.constant < 0 ? " - " : " + ") + double_literal(std::fabs(n.constant));
-        cost.additions += 1;
-      }
-      return text;
-    }
-  }
-  return text;
 }
 
 std::string StraightLineProgram::emit(int phase, const std::string& indent) const {

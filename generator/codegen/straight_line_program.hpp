@@ -91,8 +91,6 @@ class StraightLineProgram {
   };
 
   Ref make_product(double coefficient, std::vector<int> factors, bool late);
-  std::string reference_text(const Ref& r) const;  // "t3", "-t3", "0.5"
-  std::string node_expression(const Node& n, OperationCount& cost) const;
   // Canonical form (see above).
   struct CanonicalRef {
     int node = -1;       // index into canonical_; -1: literal

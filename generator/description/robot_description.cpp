@@ -14,10 +14,6 @@ const char* to_string(BaseMode mode) {
   return "?";
 }
 
-const char* to_string(JointType type) {
-  return type == JointType::revolute ? "revolute" : "prismatic";
-}
-
 GiNaC::matrix placement_rotation(const JointPlacement& placement) {
   if (placement.rotation) return *placement.rotation;
   return rpy_rotation(placement.rpy[0].expr, placement.rpy[1].expr, placement.rpy[2].expr);

@@ -31,7 +31,6 @@ enum class BaseMode { fixed, floating, free_floating, attitude_controlled };
 enum class JointType { revolute, prismatic };
 
 const char* to_string(BaseMode mode);
-const char* to_string(JointType type);
 
 // A rigid body's inertial data, in its own frame (the joint frame after the joint motion).
 struct InertialData {

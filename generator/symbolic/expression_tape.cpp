@@ -30,6 +30,7 @@ ExpressionTape::ExpressionTape(const std::vector<symbol>& inputs, const std::vec
   }
   outputs_.reserve(outputs.size());
   for (const ex& e : outputs) outputs_.push_back(compile(e));
+  order_operands_canonically();
 }
 
 std::size_t ExpressionTape::OperationKeyHash::operator()(const OperationKey& k) const {

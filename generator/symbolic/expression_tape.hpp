@@ -8,6 +8,7 @@
 
 #include <ginac/ginac.h>
 
+#include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -39,6 +40,10 @@ class ExpressionTape {
   ExpressionTape(const std::vector<GiNaC::symbol>& inputs, const std::vector<GiNaC::ex>& outputs);
 
   std::size_t size() const { return ops_.size(); }
+  // Sums, products and powers, counted up to sign and operand order: the same number in every
+  // run (size() is not: GiNaC's sign choices can give a sum and its negation a slot each); for
+  // "is this expression small" tests.
+  std::size_t node_count() const;
   const std::vector<TapeOp>& ops() const { return ops_; }
   const std::vector<int>& output_slots() const { return outputs_; }
   const std::vector<GiNaC::symbol>& inputs() const { return inputs_; }
@@ -57,11 +62,15 @@ class ExpressionTape {
   struct OperationKeyHash {
     std::size_t operator()(const OperationKey& k) const;
   };
+  // Puts the operands of every sum and product in an order that does not depend on the process
+  // (expression_tape_order.cpp).
+  void order_operands_canonically();
   int compile(const GiNaC::ex& e);
   int compile_node(const GiNaC::ex& e);
   std::vector<GiNaC::symbol> inputs_;
   std::vector<TapeOp> ops_;
   std::vector<int> outputs_;
+  std::vector<std::uint64_t> keys_;  // per slot: canonical key, invariant under sign and order
   // inputs and constants: structural (cheap to compare); operations: by operand slots.
   std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> slot_of_;
   std::unordered_map<OperationKey, int, OperationKeyHash> slot_of_operation_;

@@ -1,10 +1,12 @@
-// Same input, same bytes: GiNaC orders the operands of sums and products by hashes that include
-// object addresses; the printer (generator/symbolic/expression_printer.hpp) and the analysis
-// order terms, factors and branches canonically, and the CLI still re-executes itself without
-// address randomization (generator/cli/deterministic_process.cpp) for what follows GiNaC's
-// order (tape evaluation, parts of the emitted code). Every command runs several times with
-// randomization on and once with it off; all runs must print the same bytes (the analysis' own
-// wall time, JSON key "seconds" and "analysis time" in the text report, excepted).
+// Same input, same bytes, with address-space randomization on: GiNaC orders the operands of sums
+// and products by hashes that include object addresses, and picks the signs of sums from that
+// order, so the printer (generator/symbolic/expression_printer.hpp), the expression tape
+// (generator/symbolic/expression_tape_order.cpp), the emitted code's canonical form
+// (generator/codegen/straight_line_program.hpp) and the analysis order terms, factors and
+// branches canonically instead. Every command runs several times with randomization explicitly
+// on (each run another address layout) and once with it off; all runs must print the same bytes
+// (the analysis' own wall time, JSON key "seconds" and "analysis time" in the text report,
+// excepted).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -73,7 +75,8 @@ TEST_CASE("derive and analyze print the same bytes on every run, whatever the ad
   for (const std::string& arguments :
        {"derive " + free_floating, "derive " + free_floating + " --latex", "derive " + free_floating + " --json",
         "analyze " + free_floating, "analyze " + free_floating + " --json", "analyze " + free_floating + " --markdown",
-        "analyze " + robot("pd1991_fixed_2link") + " --markdown", "analyze " + flexible + " --json"}) {
+        "analyze " + robot("pd1991_fixed_2link") + " --markdown", "analyze " + flexible + " --json",
+        "derive " + robot("pd1991_decoupled_axis")}) {  // prints the sizes of its large entries
     CAPTURE(arguments);
     const std::string first = run(arguments, true);
     CHECK(!first.empty());
@@ -85,12 +88,15 @@ TEST_CASE("derive and analyze print the same bytes on every run, whatever the ad
 TEST_CASE("generate emits the same files on every run, whatever the address layout", "[analysis][cli][determinism]") {
   const fs::path scratch = fs::temp_directory_path() / ("recoverdyn_determinism_" + std::to_string(::getpid()));
   fs::remove_all(scratch);
-  for (const std::string name : {"pd1991_free_floating", "np2015_flexible_planar"}) {
+  // ur5: the spatial-recursion kernels (bindings of link-frame quantities, whose sums GiNaC
+  // hands over with either sign); two randomized runs only, it takes a second each.
+  for (const auto& [name, runs] : {std::pair<std::string, int>{"pd1991_free_floating", 3},
+                                   {"np2015_flexible_planar", 3}, {"ur5", 2}}) {
     CAPTURE(name);
     std::map<std::string, std::string> first;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < runs; ++k) {
       const fs::path out = scratch / (name + std::to_string(k));
-      run("generate " + robot(name) + " -o '" + out.string() + "'", k < 2);  // the last one not randomized
+      run("generate " + robot(name) + " -o '" + out.string() + "'", k < 2);  // a third run not randomized
       auto files = files_in(out);
       CHECK(!files.empty());
       if (k == 0) first = files;

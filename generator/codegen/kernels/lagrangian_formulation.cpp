@@ -125,9 +125,6 @@ class LagrangianFormulation : public Formulation {
   }
 
   void inertia_and_bias() override {
-    // The recursions are constructed (and not used) as the recursive formulation does: the
-    // symbols they create number the program's temporaries, and so the printed term order.
-    SpatialRecursions unused(c_.d.kinematics);
     std::vector<ProgramOutput> outs;
     KernelContext::symmetric_outputs(outs, c_.d.inertia, "H");
     KernelContext::vector_outputs(outs, bias_, "b");
@@ -135,19 +132,16 @@ class LagrangianFormulation : public Formulation {
   }
 
   void kinetic_energy() override {
-    SpatialRecursions unused(c_.d.kinematics);  // symbol numbering, see inertia_and_bias
     c_.result.kernels.push_back(energy_kernel(c_, c_.d.kinetic_energy, {}));
   }
 
   void momentum() override {
-    SpatialRecursions unused(c_.d.kinematics);  // symbol numbering, see inertia_and_bias
     c_.result.kernels.push_back(momentum_kernel(c_, c_.d.inertia, {}));
   }
 
   bool inverse_dynamics() override { return false; }
 
-  void full_mass_matrix(const BaseTwist& twist) override {
-    SpatialRecursions unused(c_.d.kinematics, twist.symbols);  // symbol numbering, see inertia_and_bias
+  void full_mass_matrix(const BaseTwist&) override {
     std::vector<ProgramOutput> outs;
     KernelContext::symmetric_outputs(outs, c_.d.full_blocks.full, "Hf");
     c_.result.kernels.push_back(c_.tape_kernel(full_mass_matrix_spec(c_), false, outs));
