@@ -1,8 +1,10 @@
-// Long chains through the path `recoverdyn evaluate` takes: the model derived without the
-// Christoffel symbols (DerivationOptions{false}) and C(q, qd) qd differentiated on the tape,
-// against the independent Newton-Euler reference (tests/support/reference_dynamics), for
-// 12-link planar chains on a fixed base in a gravity field and on a free-floating base. The
-// Christoffel-symbol path gives the same numbers on the paper robots (same bias to round-off).
+// Long chains through the symbolic model's numeric path (the one `recoverdyn evaluate` takes for
+// models the recursions do not cover; recursive_evaluation_test.cpp checks the recursive one):
+// the model derived without the Christoffel symbols (DerivationOptions{false}) and C(q, qd) qd
+// differentiated on the tape, against the independent Newton-Euler reference
+// (tests/support/reference_dynamics), for 12-link planar chains on a fixed base in a gravity
+// field and on a free-floating base. The Christoffel-symbol path gives the same numbers on the
+// paper robots (same bias to round-off).
 #include "tests/dynamics/robot_files.hpp"
 #include "tests/support/reference_dynamics.hpp"
 
