@@ -24,7 +24,7 @@ codegen::OperationCount kernel_count(const codegen::GeneratedLibrary& lib, const
 
 }  // namespace
 
-TEST_CASE("20-link planar chains generate; mass matrix O(n^2) and bias O(n) operations", "[long][generation]") {
+TEST_CASE("20-link planar chains generate with O(n^2) mass-matrix and O(n) bias operations", "[long][generation]") {
   for (bool free_floating : {false, true}) {
     DYNAMIC_SECTION((free_floating ? "free-floating" : "fixed")) {
       codegen::GenerateOptions dynamics;
