@@ -1,9 +1,10 @@
 // Numeric values of the symbolic model at a state, straight from the symbolic expressions
 // (compiled once to an ExpressionTape, one slot per shared subexpression). This is the reference
 // the generated kernels are tested against, and `recoverdyn evaluate` for the models the
-// recursions do not cover (recursive_evaluation.hpp: rigid chains on fixed and free-floating bases). C(q, qd) qd comes from
-// automatic differentiation of H on the tape, so the model may be derived without the
-// Christoffel symbols (DerivationOptions{false}): the cost stays linear in the size of H's DAG.
+// recursions do not cover (recursive_evaluation.hpp: rigid chains on fixed and free-floating
+// bases). C(q, qd) qd comes from automatic differentiation of H on the tape, so the model may be
+// derived without the Christoffel symbols (DerivationOptions{false}): the cost stays linear in
+// the size of H's DAG.
 #pragma once
 
 #include "generator/dynamics/symbolic_dynamics.hpp"
