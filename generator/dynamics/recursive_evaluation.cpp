@@ -131,7 +131,8 @@ RecursiveInertia::RecursiveInertia(const KinematicModel& model, bool with_base, 
   if (!spatial_recursions_apply(model)) throw std::invalid_argument("RecursiveInertia: needs a rigid serial chain");
   std::vector<ex> twist;  // placeholders: H does not depend on the base twist
   if (with_base)
-    for (int r = 0; r < (model.geometry == Geometry::planar ? 3 : 6); ++r) twist.push_back(symbol("nu_b" + std::to_string(r)));
+    for (int r = 0; r < (model.geometry == Geometry::planar ? 3 : 6); ++r)
+      twist.push_back(symbol("nu_b" + std::to_string(r)));
   SpatialRecursions crba(model, twist);
   const matrix H = crba.inertia();
   dimension_ = H.rows();

@@ -92,7 +92,8 @@ TEST_CASE("Recursive evaluation equals the symbolic model on every rigid fixed a
 }
 
 TEST_CASE("Recursive evaluation honours design-symbol overrides like the symbolic model", "[recursive]") {
-  const RobotDescription robot = read_robot_description(std::string(RECOVERDYN_SOURCE_DIR) + "/robots/pd1991_free_floating.yaml");
+  const RobotDescription robot =
+      read_robot_description(std::string(RECOVERDYN_SOURCE_DIR) + "/robots/pd1991_free_floating.yaml");
   REQUIRE_FALSE(robot.symbol_order.empty());
   std::map<std::string, GiNaC::ex> overrides;
   for (const auto& name : robot.symbol_order) overrides[name] = robot.symbol_defaults.at(name) * GiNaC::numeric(3, 2);
