@@ -29,7 +29,13 @@ Progress::Progress(std::string task, std::size_t total, double quiet_seconds, do
 }
 
 Progress::~Progress() {
-  finish();
+  // Without finish() (the work threw): stop the heartbeat, claim nothing.
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
 }
 
 double Progress::elapsed() const { return seconds_since(start_); }

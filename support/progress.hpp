@@ -4,7 +4,7 @@
 //   Progress progress("analyze", total_steps);
 //   progress.step("q3: coupling");   // one line per step, once the work has run a few seconds
 //   ...
-//   progress.finish();               // a closing line, if anything was printed
+//   progress.finish();               // a closing "done", if anything was printed
 //
 // Nothing is printed while the work is younger than `quiet_seconds` (short runs stay silent).
 // A heartbeat thread also prints "still on <step>" every `heartbeat_seconds` while one step runs
@@ -31,7 +31,7 @@ class Progress {
 
   void step(const std::string& what);  // starts the next step
   void note(const std::string& what);  // a line without starting a step (printed past the quiet time)
-  void finish();                       // "done in T s" if anything was printed; idempotent
+  void finish();  // a closing "done" line if anything was printed; idempotent (not called: no line)
 
   double elapsed() const;
 

@@ -79,7 +79,12 @@ Recommendation recommend_sacrifice(const AnalysisModel& model, const std::vector
     };
     choose(0, 0);
   }
-  auto stats = sampler.statistics(measures);
+  // One failed joint: its row of H, from the sampler's table of every entry (shared by all failures).
+  std::vector<SampleStatistics> stats;
+  if (k == 1)
+    for (const auto& c : candidates) stats.push_back(sampler.inertia_entry(model.inertia, failed[0], c.joints[0]));
+  else
+    stats = sampler.statistics(measures);
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     candidates[i].sampled_min_abs = stats[i].min_abs;
     candidates[i].sampled_mean_abs = stats[i].mean_abs;

@@ -3,6 +3,7 @@
 #include "generator/analysis/analysis_model.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -41,6 +42,18 @@ std::vector<SampleStatistics> WorkspaceSampler::statistics(const std::vector<GiN
     }
   }
   return out;
+}
+
+const SampleStatistics& WorkspaceSampler::inertia_entry(const GiNaC::matrix& inertia, unsigned a, unsigned b) const {
+  const unsigned n = inertia.rows();
+  if (inertia_statistics_.empty()) {
+    std::vector<GiNaC::ex> entries;
+    for (unsigned r = 0; r < n; ++r)
+      for (unsigned c = r; c < n; ++c) entries.push_back(inertia(r, c));
+    inertia_statistics_ = statistics(entries);
+  }
+  const unsigned r = std::min(a, b), c = std::max(a, b);
+  return inertia_statistics_.at(r * n - r * (r - 1) / 2 + (c - r));
 }
 
 }  // namespace recoverdyn::analysis
