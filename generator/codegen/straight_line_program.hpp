@@ -31,6 +31,11 @@
 #include <string>
 #include <vector>
 
+namespace recoverdyn {
+class ExpressionTape;
+struct TapeOp;
+}  // namespace recoverdyn
+
 namespace recoverdyn::codegen {
 
 // Wall time this process has spent constructing programs (expression tape, rewriting, canonical
@@ -91,6 +96,15 @@ class StraightLineProgram {
   };
 
   Ref make_product(double coefficient, std::vector<int> factors, bool late);
+  // Construction from the tape (straight_line_program.cpp).
+  std::vector<Ref> translate(const ExpressionTape& tape, const std::vector<ProgramInput>& inputs);
+  Ref input_node(const TapeOp& op, const std::vector<ProgramInput>& inputs);
+  Ref product_of(const TapeOp& op, const std::vector<Ref>& slot);
+  Ref sum_of(const TapeOp& op, const std::vector<Ref>& slot);
+  Ref power_of(const TapeOp& op, const std::vector<Ref>& slot);
+  int power(int base, long k);
+  void resolve_bindings(const ExpressionTape& tape, const std::vector<Ref>& slot);
+  void emit_canonical(const std::string& temporary_prefix);
   // Canonical form (see above).
   struct CanonicalRef {
     int node = -1;       // index into canonical_; -1: literal
