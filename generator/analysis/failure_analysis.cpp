@@ -170,7 +170,8 @@ void check_size(const AnalysisModel& model, const AnalysisLimits& limits) {
 
 }  // namespace
 
-AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector<std::vector<std::string>>& failure_sets,
+AnalysisReport analyze_failures(const RobotDescription& robot,
+                                const std::vector<std::vector<std::string>>& failure_sets,
                                 const AnalysisLimits& limits) {
   auto start = std::chrono::steady_clock::now();
   AnalysisReport report;

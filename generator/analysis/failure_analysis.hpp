@@ -63,7 +63,8 @@ struct AnalysisLimits {
 // failure_sets: each entry is one failure (k names); empty = every joint (and every actuated
 // base coordinate of a floating base) failing alone. `robot` must outlive the report.
 // Progress goes to stderr once the analysis has run a few seconds (support/progress.hpp).
-AnalysisReport analyze_failures(const RobotDescription& robot, const std::vector<std::vector<std::string>>& failure_sets,
+AnalysisReport analyze_failures(const RobotDescription& robot,
+                                const std::vector<std::vector<std::string>>& failure_sets,
                                 const AnalysisLimits& limits = {});
 
 }  // namespace recoverdyn::analysis

@@ -4,6 +4,7 @@
 #include "generator/analysis/prime_field.hpp"
 #include "generator/symbolic/expression_tape.hpp"
 
+#include <algorithm>
 #include <random>
 #include <stdexcept>
 
@@ -81,7 +82,8 @@ class DualEvaluator {
           const u64 b = value_[op.args[0]];
           const long e = op.exponent;
           if (e - 1 < 0 && b == 0) return false;
-          const u64 below = e - 1 >= 0 ? powmod(b, static_cast<u64>(e - 1)) : powmod(inverse(b), static_cast<u64>(1 - e));
+          const u64 below =
+              e - 1 >= 0 ? powmod(b, static_cast<u64>(e - 1)) : powmod(inverse(b), static_cast<u64>(1 - e));
           value_[k] = mulmod(below, b);
           const u64 factor = mulmod(from_long(e), below);
           const u64* db = &derivative_[op.args[0] * m_];

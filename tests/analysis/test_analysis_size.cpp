@@ -109,7 +109,8 @@ TEST_CASE("Modular forward-mode derivatives certify nonzero and keep torus ident
   const GiNaC::ex c = q[0].c, s = q[0].s, x = q[1].q;
   // c^2 + s^2: constant on the torus; c: -s; x c/(2+c) + 2x/(2+c) = x: no q1 dependence;
   // x^2/(2+s): depends on both.
-  auto r = modular_derivative_test({c * c + s * s, c, x * c / (2 + c) + 2 * x / (2 + c), x * x / (2 + s)}, q, {0, 1}, 4);
+  auto r = modular_derivative_test({c * c + s * s, c, x * c / (2 + c) + 2 * x / (2 + c), x * x / (2 + s)}, q,
+                                   {0, 1}, 4);
   REQUIRE(r);
   CHECK(r->derivative_nonzero[0] == std::vector<bool>{false, true, false, true});
   CHECK(r->derivative_nonzero[1] == std::vector<bool>{false, false, true, true});
