@@ -34,7 +34,8 @@ def kernels(path):
         name = b.get("run_name", b["name"]).split("_median")[0]
         kernel, robot, engine = name.split("/")[:3]
         scale = {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]]
-        times[(kernel, robot, engine)] = b["real_time"] * scale
+        # CPU time: on a shared machine the wall time also counts the time the thread waited.
+        times[(kernel, robot, engine)] = b["cpu_time"] * scale
     print("| kernel | robot | recoverdyn ns | MuJoCo ns (x) | DART ns (x) | KDL ns (x) | recoverdyn / fastest peer | recoverdyn / MuJoCo (target) |")
     print("|---|---|---:|---:|---:|---:|---:|---:|")
     for kernel in KERNELS:
