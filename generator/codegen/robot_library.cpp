@@ -5,6 +5,7 @@
 #include "generator/codegen/kernel_table_emitter.hpp"
 #include "generator/codegen/straight_line_program.hpp"
 #include "generator/dynamics/symbolic_dynamics.hpp"
+#include "support/progress.hpp"
 
 #include <fmt/format.h>
 
@@ -126,15 +127,20 @@ GeneratedLibrary generate_robot_library(const RobotDescription& robot, const std
   auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   const ProgramTiming before = program_timing();
   const clock::time_point start = clock::now();
+  // Long chains take seconds: say what is being done (stderr, only past a few seconds).
+  Progress progress("generate " + robot.name, 3);
+  progress.step("deriving the model");
   // Kernels::dynamics reads only the kinematic model (the recursions derive H and C qd). Where
   // the recursions apply, C and the Christoffel symbols come from them too (differentiated
   // bindings), so the n^3 symbolic Christoffel symbols of H are not derived.
   SymbolicDynamics d = options.kernels == GenerateOptions::Kernels::dynamics && dynamics_only_applies(robot)
                            ? kinematic_dynamics(robot)
                            : derive_dynamics(robot, DerivationOptions{!dynamics_only_applies(robot)});
+  progress.step("building the kernels (CSE)");
   RobotKernels k = build_kernels(d, options);
   check_catalogue(k, robot_sizes(robot, k, static_cast<int>(d.dof()), static_cast<int>(d.kinematics.bodies.size()) - 1));
   const clock::time_point built = clock::now();
+  progress.step("emitting the files");
   GeneratedLibrary lib;
   lib.robot = identifier(robot.name);
   const std::string& ns = lib.robot;
@@ -149,6 +155,7 @@ GeneratedLibrary generate_robot_library(const RobotDescription& robot, const std
   lib.timing.cse = cse;
   lib.timing.derive = seconds(start, built) - cse - emit;
   lib.timing.emission = emit + seconds(built, clock::now());
+  progress.finish();
   return lib;
 }
 

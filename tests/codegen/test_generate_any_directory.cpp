@@ -64,3 +64,29 @@ TEST_CASE("generate gives the same bytes from any working directory", "[codegen]
   }
   fs::remove_all(scratch);
 }
+
+TEST_CASE("generate reports its steps on stderr and writes the same files", "[codegen][cli][progress]") {
+  const fs::path root = RECOVERDYN_SOURCE_DIR;
+  const fs::path cli = fs::path(RECOVERDYN_BINARY_DIR) / "recoverdyn";
+  const fs::path scratch = fs::temp_directory_path() / ("recoverdyn_generate_progress_" + std::to_string(::getpid()));
+  fs::remove_all(scratch);
+  fs::create_directories(scratch);
+  const std::string robot = "pd1991_fixed_2link";
+  // RECOVERDYN_PROGRESS=always prints from the first step (normally only past 3 s); stdout and the
+  // files stay what they are without it.
+  const std::string command = "cd '" + root.string() + "' && RECOVERDYN_PROGRESS=always '" + cli.string() +
+                              "' generate robots/" + robot + ".yaml -o '" + (scratch / "out").string() + "' > '" +
+                              (scratch / "stdout.txt").string() + "' 2> '" + (scratch / "stderr.txt").string() + "'";
+  INFO(command);
+  REQUIRE(std::system(command.c_str()) == 0);
+  std::ifstream in(scratch / "stderr.txt");
+  std::ostringstream s;
+  s << in.rdbuf();
+  const std::string log = s.str();
+  CHECK(log.find("1/3 deriving the model") != std::string::npos);
+  CHECK(log.find("2/3 building the kernels") != std::string::npos);
+  CHECK(log.find("3/3 emitting the files") != std::string::npos);
+  CHECK(log.find("done") != std::string::npos);
+  CHECK(files_in(scratch / "out") == files_in(root / "generated" / robot));
+  fs::remove_all(scratch);
+}
