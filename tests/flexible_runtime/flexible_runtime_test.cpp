@@ -173,6 +173,11 @@ TEST_CASE("Example 2: the end effector tracks the circle, internal dynamics boun
     for (std::size_t i = 0; i < q.size(); ++i) {
       deflection = std::max(deflection, std::abs(m[i] - q[i]));
       transmitted = std::max(transmitted, std::abs(gear * tau[i]));
+      // The row at the end of the circle (t = 100 s) holds the commanded torque on one side of
+      // its jump there (the quintic profile's third derivative, which law (45) feeds through to
+      // tau, jumps to 0 when the arm comes to rest), which side depending on the last bits of t;
+      // the spring still carries the torque of before. The balance holds at every other row.
+      if (std::abs(t[i] - 100.0) < 1e-6) continue;
       mismatch = std::max(mismatch, std::abs(stiffness * (m[i] - q[i]) + damping * (md[i] - qd[i]) - gear * tau[i]));
     }
     CAPTURE(k, deflection, transmitted, mismatch);
