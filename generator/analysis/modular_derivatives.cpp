@@ -28,6 +28,18 @@ std::optional<u64> field::to_field(const ex& value) {
   return mulmod(num, inverse(den));
 }
 
+std::optional<std::vector<u64>> field::tape_constants(const ExpressionTape& tape) {
+  const auto& ops = tape.ops();
+  std::vector<u64> constants(ops.size(), 0);
+  for (std::size_t k = 0; k < ops.size(); ++k)
+    if (ops[k].kind == TapeOp::Kind::constant) {
+      auto c = to_field(ops[k].exact);
+      if (!c) return std::nullopt;
+      constants[k] = *c;
+    }
+  return constants;
+}
+
 namespace {
 
 // Values and derivatives of every slot at one point: slot k holds value[k] and
@@ -113,16 +125,10 @@ std::optional<ModularDerivativeResult> modular_derivative_test(const std::vector
   for (int k : directions)
     if (coordinates.at(k).quasi) throw std::logic_error("modular_derivative_test: a quasi-velocity has no coordinate");
   ExpressionTape tape(coordinate_inputs(coordinates), expressions);
-  const auto& ops = tape.ops();
-  std::vector<u64> constants(ops.size(), 0);
-  for (std::size_t k = 0; k < ops.size(); ++k)
-    if (ops[k].kind == TapeOp::Kind::constant) {
-      auto c = to_field(ops[k].exact);
-      if (!c) return std::nullopt;
-      constants[k] = *c;
-    }
+  std::optional<std::vector<u64>> constants = tape_constants(tape);
+  if (!constants) return std::nullopt;
   const std::size_t m = directions.size(), n_out = expressions.size();
-  DualEvaluator eval(tape, std::move(constants), m);
+  DualEvaluator eval(tape, std::move(*constants), m);
   const auto& out = tape.output_slots();
   ModularDerivativeResult result;
   result.value_nonzero.assign(n_out, false);

@@ -17,13 +17,9 @@ std::optional<ModularTorusResult> modular_torus_test(const std::vector<ex>& expr
                                                      const std::vector<symbol>& parameters, int points, u64 seed) {
   ExpressionTape tape(coordinate_inputs(coordinates, parameters), expressions);
   const auto& ops = tape.ops();
-  std::vector<u64> constants(ops.size(), 0);
-  for (std::size_t k = 0; k < ops.size(); ++k)
-    if (ops[k].kind == TapeOp::Kind::constant) {
-      auto c = to_field(ops[k].exact);
-      if (!c) return std::nullopt;
-      constants[k] = *c;
-    }
+  const std::optional<std::vector<u64>> folded = tape_constants(tape);
+  if (!folded) return std::nullopt;
+  const std::vector<u64>& constants = *folded;
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<u64> field(1, P - 1);
   ModularTorusResult result;

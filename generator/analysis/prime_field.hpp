@@ -5,6 +5,11 @@
 #include <ginac/ginac.h>
 
 #include <optional>
+#include <vector>
+
+namespace recoverdyn {
+class ExpressionTape;
+}  // namespace recoverdyn
 
 namespace recoverdyn::analysis::field {
 
@@ -37,5 +42,7 @@ inline u64 from_long(long v) { return v >= 0 ? static_cast<u64>(v) % P : P - sta
 
 // A rational constant mod p (nullopt: not rational, or its denominator is divisible by p).
 std::optional<u64> to_field(const GiNaC::ex& value);
+// The tape's constant slots mod p (0 in the other slots); nullopt when one is not representable.
+std::optional<std::vector<u64>> tape_constants(const ExpressionTape& tape);
 
 }  // namespace recoverdyn::analysis::field

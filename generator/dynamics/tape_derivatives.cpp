@@ -36,31 +36,8 @@ std::vector<long double> cofactors(const std::vector<int>& args, const std::vect
 
 }  // namespace
 
-TapePoint::TapePoint(const ExpressionTape& tape, const std::vector<double>& inputs) : tape_(tape) {
-  if (inputs.size() != tape.inputs().size()) throw std::invalid_argument("TapePoint: wrong input count");
-  const auto& ops = tape.ops();
-  slots_.resize(ops.size());
-  for (std::size_t i = 0; i < ops.size(); ++i) {
-    const TapeOp& op = ops[i];
-    switch (op.kind) {
-      case TapeOp::Kind::constant: slots_[i] = op.wide; break;
-      case TapeOp::Kind::input: slots_[i] = inputs[op.input]; break;
-      case TapeOp::Kind::add: {
-        long double s = 0;
-        for (int a : op.args) s += slots_[a];
-        slots_[i] = s;
-        break;
-      }
-      case TapeOp::Kind::mul: {
-        long double p = 1;
-        for (int a : op.args) p *= slots_[a];
-        slots_[i] = p;
-        break;
-      }
-      case TapeOp::Kind::pow: slots_[i] = integer_power(slots_[op.args[0]], op.exponent); break;
-    }
-  }
-}
+TapePoint::TapePoint(const ExpressionTape& tape, const std::vector<double>& inputs)
+    : tape_(tape), slots_(tape.slot_values(inputs)) {}
 
 std::vector<double> TapePoint::outputs() const {
   std::vector<double> out;

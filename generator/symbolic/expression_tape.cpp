@@ -117,7 +117,7 @@ long double integer_power(long double x, long n) {
 }
 }  // namespace
 
-std::vector<double> ExpressionTape::evaluate(const std::vector<double>& input_values) const {
+std::vector<long double> ExpressionTape::slot_values(const std::vector<double>& input_values) const {
   if (input_values.size() != inputs_.size()) throw std::invalid_argument("ExpressionTape: wrong input count");
   std::vector<long double> slot(ops_.size());
   for (std::size_t i = 0; i < ops_.size(); ++i) {
@@ -140,6 +140,11 @@ std::vector<double> ExpressionTape::evaluate(const std::vector<double>& input_va
       case TapeOp::Kind::pow: slot[i] = integer_power(slot[op.args[0]], op.exponent); break;
     }
   }
+  return slot;
+}
+
+std::vector<double> ExpressionTape::evaluate(const std::vector<double>& input_values) const {
+  const std::vector<long double> slot = slot_values(input_values);
   std::vector<double> out;
   out.reserve(outputs_.size());
   for (int s : outputs_) out.push_back(static_cast<double>(slot[s]));

@@ -49,6 +49,9 @@ class ExpressionTape {
   const std::vector<GiNaC::symbol>& inputs() const { return inputs_; }
 
   std::vector<double> evaluate(const std::vector<double>& input_values) const;
+  // Every slot's value in long double (see TapeOp::wide), for callers that read intermediate
+  // slots too (tape derivatives).
+  std::vector<long double> slot_values(const std::vector<double>& input_values) const;
   // Exact arithmetic; throws std::domain_error on a division by zero.
   std::vector<GiNaC::ex> evaluate_exact(const std::vector<GiNaC::ex>& input_values) const;
 
