@@ -16,6 +16,7 @@ void Reader::read_links(const YAML::Node& links) {
   if (!links.IsDefined() || links.IsNull()) fail_line(0, "links", "missing required field 'links'");
   if (!links.IsSequence()) fail(links, "links", "expected a list of links");
   if (links.size() == 0) fail(links, "links", "the chain has no links (zero-length chain)");
+  links_node_ = links;
   std::set<std::string> names;
   for (std::size_t i = 0; i < links.size(); ++i) {
     const YAML::Node& node = links[i];
@@ -28,13 +29,15 @@ void Reader::read_links(const YAML::Node& links) {
           fail(node[key], f + "." + key, std::string("3-D data in a planar description (planar links use l, r, m, I; '") + key + "' belongs to geometry: spatial)");
       if (node["I"].IsSequence())
         fail(node["I"], f + ".I", "3-D data in a planar description: I is the scalar inertia about the z axis");
-      check_keys(node, f, {"name", "joint", "l", "r", "m", "I", "actuated", "motor", "rotor_inertia", "friction", "external_wrench"});
+      check_keys(node, f, {"name", "joint", "l", "r", "m", "I", "actuated", "motor", "rotor_inertia", "friction", "external_wrench",
+                           "parent", "mount"});
     }
     else check_keys(node, f, {"name", "joint", "mass", "com", "inertia", "actuated", "motor", "dh", "inertial_at_origin",
-                              "rotor_inertia", "friction", "external_wrench"});
+                              "rotor_inertia", "friction", "external_wrench", "parent", "mount"});
     read_drive_and_load(node, f, link);
     if (YAML::Node motor = node["motor"]; motor.IsDefined()) link.motor = read_motor(motor, f + ".motor", planar);
     link.name = node["name"].IsDefined() ? identifier(node["name"], f + ".name") : "link" + std::to_string(i + 1);
+    read_parent(node, f, i, link);
     const YAML::Node joint = read_joint(node, f, i, planar, link, names);
 
     InertialData& in = link.inertial;
@@ -117,14 +120,19 @@ void Reader::read_planar_link(const YAML::Node& node, const std::string& f, std:
   in.inertia[2] = parameter(require(node, f, "I"), f + ".I");
   if (GiNaC::ex_to<numeric>(GiNaC::evalf(value_of(in.inertia[2]))) < 0) fail(node["I"], f + ".I", "inertia must not be negative");
   Parameter r = node["r"].IsDefined() ? parameter(node["r"], f + ".r") : constant(0);
-  if (!node["r"].IsDefined() && i + 1 < count) fail(node, f + ".r", "missing required field 'r' (distance from the CM to the next joint)");
-  // Joint i+1 sits l_i + r_i along link i's x axis (paper 1, Fig. 3 convention).
-  if (i > 0) {
-    const Parameter& l_prev = robot_.links.back().inertial.com[0];
-    const Parameter& r_prev = planar_r_.back();
+  const bool next_is_child = i + 1 < count && !links_node_[i + 1]["parent"].IsDefined();
+  if (!node["r"].IsDefined() && next_is_child) fail(node, f + ".r", "missing required field 'r' (distance from the CM to the next joint)");
+  // A joint sits l_p + r_p along its parent link p's x axis (paper 1, Fig. 3 convention); on
+  // the base, at the branch's mount.
+  if (const int p = link.parent.value_or(static_cast<int>(i) - 1); p >= 0) {
+    if (!planar_r_given_[p])
+      fail(links_node_[p], "links[" + std::to_string(p) + "].r", "missing required field 'r' (distance from the CM to the next joint)");
+    const Parameter& l_prev = robot_.links[p].inertial.com[0];
+    const Parameter& r_prev = planar_r_[p];
     link.placement.xyz[0] = Parameter{l_prev.value + r_prev.value, std::nullopt, l_prev.expr + r_prev.expr};
   }
   planar_r_.push_back(r);
+  planar_r_given_.push_back(node["r"].IsDefined());
   if (node["actuated"].IsDefined()) link.actuated = boolean(node["actuated"], f + ".actuated");
   read_drive_and_load(node, f, link);
 }
@@ -141,7 +149,8 @@ void Reader::read_spatial_inertial(const YAML::Node& node, const std::string& f,
 
 RobotDescription Reader::read_root(const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) fail_line(0, "", "the file is empty");
-  check_keys(root, "", {"robot", "description", "geometry", "base", "mount", "links", "gravity", "end_effector", "motor_model", "dh_convention"});
+  check_keys(root, "", {"robot", "description", "geometry", "base", "mount", "links", "gravity", "end_effector", "end_effectors",
+                        "motor_model", "dh_convention"});
   robot_.source_file = file();
   robot_.name = identifier(require(root, "", "robot"), "robot");
   if (root["description"].IsDefined()) robot_.description = scalar(root["description"], "description");
@@ -186,6 +195,10 @@ RobotDescription Reader::read_root(const YAML::Node& root) {
     robot_.tip = vector3(require(t, "end_effector", "xyz"), "end_effector.xyz");
   }
   apply_dh_table();
+  if (YAML::Node e = root["end_effectors"]; e.IsDefined()) {
+    if (root["end_effector"].IsDefined()) fail(e, "end_effectors", "give either end_effector (the last link's tip) or end_effectors, not both");
+    read_end_effectors(e);
+  }
   if (YAML::Node g = root["gravity"]; g.IsDefined()) read_gravity(g);
   return std::move(robot_);
 }

@@ -43,6 +43,8 @@ class Reader : public yaml::FieldReader {
  private:
   RobotDescription robot_;
   std::vector<Parameter> planar_r_;  // r_i of each planar link, for the next joint's placement
+  std::vector<bool> planar_r_given_;
+  YAML::Node links_node_;  // the `links` list, for a child's look at its parent's entry
   std::optional<DhConvention> dh_convention_;  // links given as a DH table (dh_parameters.hpp)
   std::vector<DhRow> dh_rows_;
 
@@ -75,6 +77,9 @@ class Reader : public yaml::FieldReader {
   void read_link_origin_inertial(const YAML::Node& node, const std::string& field, InertialData& in) const;
   void read_drive_and_load(const YAML::Node& node, const std::string& field, LinkDescription& link) const;
   void apply_dh_table();
+  // Trees (description_tree.cpp): a link's `parent` and branch `mount`, and `end_effectors`.
+  void read_parent(const YAML::Node& node, const std::string& field, std::size_t index, LinkDescription& link) const;
+  void read_end_effectors(const YAML::Node& node);
 };
 
 

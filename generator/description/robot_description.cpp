@@ -29,4 +29,10 @@ GiNaC::exmap RobotDescription::default_substitution(
   return m;
 }
 
+bool RobotDescription::is_tree() const {
+  for (std::size_t k = 0; k < links.size(); ++k)
+    if (parent(k) != static_cast<int>(k) - 1) return true;
+  return false;
+}
+
 }  // namespace recoverdyn

@@ -91,6 +91,21 @@ struct LinkDescription {
   // Wrench the environment exerts on the link, at the link frame origin, link-frame axes:
   // [fx, fy, fz, mx, my, mz].
   std::optional<std::array<Parameter, 6>> external_wrench;
+  // Kinematic trees (Featherstone's parent array lambda(i)): the index in `links` of the body
+  // this joint is mounted on, -1 for the base; unset, the previous link (a serial chain). Links
+  // are listed parents first.
+  std::optional<int> parent;
+  // A branch on the base: the frame its first joint is placed in (base frame -> parent frame),
+  // instead of the description's `mount` (planar: base.r0 along x).
+  std::optional<JointPlacement> mount;
+};
+
+// A named point of a link (several end effectors of a tree: one per arm, per finger).
+struct EndEffectorDescription {
+  std::string name;
+  int link = 0;  // index in `links`
+  Vector3P xyz;  // in the link's frame
+  int line = 0;
 };
 
 struct BaseDescription {
@@ -108,7 +123,11 @@ struct RobotDescription {
   Geometry geometry = Geometry::spatial;
   BaseDescription base;
   JointPlacement mount;  // base frame -> parent frame of joint 1
-  Vector3P tip;          // end-effector point in the last link's frame (planar: l_N + r_N along x)
+  Vector3P tip;          // end-effector point in the tip link's frame (planar: l_N + r_N along x)
+  int tip_link = -1;     // link of `tip` (the end_effector kernel); -1: the last link
+  // `end_effectors: {name: {link, xyz}}` in file order (the first is also `tip`); empty for a
+  // description with the single `end_effector`.
+  std::vector<EndEffectorDescription> end_effectors;
   std::vector<LinkDescription> links;
   std::optional<Vector3P> gravity;
   MotorModel motor_model = MotorModel::complete;
@@ -121,6 +140,11 @@ struct RobotDescription {
   // The substitution that gives every symbol its default value (or an override).
   GiNaC::exmap default_substitution(const std::map<std::string, GiNaC::ex>& overrides = {}) const;
   std::size_t joint_count() const { return links.size(); }
+  // Parent of link k (-1: the base), with the serial default resolved.
+  int parent(std::size_t k) const { return links[k].parent.value_or(static_cast<int>(k) - 1); }
+  // Does some link branch off another than the previous one (several children on one body)?
+  bool is_tree() const;
+  std::size_t tip_index() const { return tip_link < 0 ? links.size() - 1 : static_cast<std::size_t>(tip_link); }
 };
 
 }  // namespace recoverdyn

@@ -14,6 +14,7 @@ SpatialRecursions::ReducedDynamics SpatialRecursions::reduced_dynamics(bool with
                                                                        const std::vector<ex>& qdd) {
   const bool planar = model_.geometry == Geometry::planar;
   const std::size_t n = axes_.size(), nb = base_twist_.size();
+  const std::vector<int>& parent = model_.parents;
   // Rows of a base-frame wrench (the base twist's order) as force f and moment n.
   auto wrench = [&](auto row) {
     if (planar) return std::pair<V3, V3>{V3{row(0), row(1), 0}, V3{0, 0, row(2)}};
@@ -39,17 +40,22 @@ SpatialRecursions::ReducedDynamics SpatialRecursions::reduced_dynamics(bool with
       A = {Hf(3, 3), Hf(4, 4), Hf(5, 5), Hf(3, 4), Hf(3, 5), Hf(4, 5)};
     }
   } else {
-    BodyInertia composite{0, {0, 0, 0}, {0, 0, 0, 0, 0, 0}};
+    // Over the parent array: children[k + 1] sums link k's children's composites ([0]: the base's).
+    std::vector<BodyInertia> children(n + 1, BodyInertia{0, {0, 0, 0}, {0, 0, 0, 0, 0, 0}});
     for (std::size_t j = n; j-- > 0;) {
       const BodyInertia& b = bodies_[j + 1];
+      BodyInertia composite = children[j + 1];
       composite.m = bind(composite.m + b.m, "Mc");
       composite.h = bind(add(composite.h, b.h), "hc");
       for (int e = 0; e < 6; ++e) composite.A[e] = bind(composite.A[e] + b.A[e], "Ac");
       link_force[j] = bind(apply(composite, axes_[j]), "F");
       BodyInertia moved = to_parent(placements_[j], composite);
-      composite.h = bind(moved.h, "hc");
-      for (int e = 0; e < 6; ++e) composite.A[e] = bind(moved.A[e], "Ac");
+      BodyInertia& into = children[static_cast<std::size_t>(parent[j] + 1)];
+      into.m = into.m + composite.m;
+      into.h = bind(add(into.h, moved.h), "hc");
+      for (int e = 0; e < 6; ++e) into.A[e] = bind(into.A[e] + moved.A[e], "Ac");
     }
+    const BodyInertia& composite = children[0];
     const BodyInertia& b0 = bodies_[0];
     M = bind(composite.m + b0.m, "Mc");
     h = bind(add(composite.h, b0.h), "hc");
@@ -137,11 +143,19 @@ SpatialRecursions::ReducedDynamics SpatialRecursions::reduced_dynamics(bool with
         pn = add(pn, scale(columns[j].second, qd[j]));
       }
     } else {
-      Motion momentum{{0, 0, 0}, {0, 0, 0}};
+      // children[k + 1]: the momentum of link k's subtrees carried to its frame ([0]: the base's).
+      std::vector<Motion> children(n + 1, Motion{{0, 0, 0}, {0, 0, 0}});
       for (std::size_t j = n; j-- > 0;) {
-        momentum = Motion{add(momentum.w, scale(link_force[j].w, qd[j])), add(momentum.v, scale(link_force[j].v, qd[j]))};
-        momentum = bind(to_parent(placements_[j], momentum), "pj");
+        const Motion& sub_trees = children[j + 1];
+        Motion own{add(sub_trees.w, scale(link_force[j].w, qd[j])), add(sub_trees.v, scale(link_force[j].v, qd[j]))};
+        Motion moved = bind(to_parent(placements_[j], own), "pj");
+        Motion& into = children[static_cast<std::size_t>(parent[j] + 1)];
+        into = into.w[0].is_zero() && into.w[1].is_zero() && into.w[2].is_zero() && into.v[0].is_zero() &&
+                       into.v[1].is_zero() && into.v[2].is_zero()
+                   ? moved
+                   : bind(Motion{add(into.w, moved.w), add(into.v, moved.v)}, "pj");
       }
+      const Motion& momentum = children[0];
       std::tie(pf, pn) = wrench([&](int r) { return dot(base[r].w, momentum.w) + dot(base[r].v, momentum.v); });
     }
     auto [vv, vw] = solve(bind(pf, "pf"), bind(pn, "pn"));
@@ -157,10 +171,11 @@ SpatialRecursions::ReducedDynamics SpatialRecursions::reduced_dynamics(bool with
         result.forces.push_back(rows[nb + j] - dot(columns[j].first, av) - dot(columns[j].second, aw));
     } else {
       // (H_bq^T x)_j = F_j . (X_j x): the base motion x carried out to link j's frame.
-      Motion x{aw, av};
+      std::vector<Motion> x(n + 1);  // [k + 1]: in link k's frame, [0]: the base's
+      x[0] = Motion{aw, av};
       for (std::size_t j = 0; j < n; ++j) {
-        x = bind(to_child(placements_[j], x), "xa");
-        result.forces.push_back(rows[nb + j] - dot(link_force[j].w, x.w) - dot(link_force[j].v, x.v));
+        x[j + 1] = bind(to_child(placements_[j], x[static_cast<std::size_t>(parent[j] + 1)]), "xa");
+        result.forces.push_back(rows[nb + j] - dot(link_force[j].w, x[j + 1].w) - dot(link_force[j].v, x[j + 1].v));
       }
     }
   }

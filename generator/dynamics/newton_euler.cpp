@@ -31,11 +31,17 @@ std::vector<ex> SpatialRecursions::newton_euler(const std::vector<ex>& qd, const
     return Motion{add(Ia.w, add(cross(vel.w, P.w), cross(vel.v, P.v))), add(Ia.v, cross(vel.w, P.v))};
   };
   Motion f0 = body_force(bodies_[0], v, a);
+  const std::vector<int>& parent = model_.parents;
+  std::vector<Motion> link_v(n + 1), link_a(n + 1);  // [k + 1]: link k, [0]: the base
+  link_v[0] = v;
+  link_a[0] = a;
   std::vector<Motion> f(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Motion& s = axes_[k];
     Motion vs{scale(s.w, qd[k]), scale(s.v, qd[k])};
-    // Link k's frame: v_k = X_k v_(k-1) + s_k qd_k, a_k = X_k a_(k-1) + v_k x (s_k qd_k) + s_k qdd_k,
+    v = link_v[static_cast<std::size_t>(parent[k] + 1)];
+    a = link_a[static_cast<std::size_t>(parent[k] + 1)];
+    // Link k's frame (p its parent): v_k = X_k v_p + s_k qd_k, a_k = X_k a_p + v_k x (s_k qd_k) + s_k qdd_k,
     // (w, u) x (w', u') = (w x w', w x u' + u x w').
     Motion v_parent = bind(to_child(placements_[k], v), "vp");
     Motion v_next = bind(Motion{add(v_parent.w, vs.w), add(v_parent.v, vs.v)}, "v");
@@ -44,6 +50,8 @@ std::vector<ex> SpatialRecursions::newton_euler(const std::vector<ex>& qd, const
                   add(a_parent.v, add(add(cross(v_next.w, vs.v), cross(v_next.v, vs.w)), scale(s.v, qdd[k])))};
     a = bind(a_next, "a");
     v = v_next;
+    link_v[k + 1] = v;
+    link_a[k + 1] = a;
     Motion fk = body_force(bodies_[k + 1], v, a);
     if (k < external_wrenches.size() && !external_wrenches[k].empty()) {
       const std::vector<ex>& w = external_wrenches[k];  // (fx, fy, fz, mx, my, mz), link frame
@@ -52,14 +60,17 @@ std::vector<ex> SpatialRecursions::newton_euler(const std::vector<ex>& qd, const
     f[k] = bind(fk, "f");
   }
   std::vector<ex> tau(base.size() + n);
-  Motion F{{0, 0, 0}, {0, 0, 0}};
+  // children[k + 1]: the forces of link k's subtrees carried to its frame ([0]: the base's).
+  std::vector<Motion> children(n + 1, Motion{{0, 0, 0}, {0, 0, 0}});
+  Motion F;
   for (std::size_t k = n; k-- > 0;) {
-    F = bind(Motion{add(F.w, f[k].w), add(F.v, f[k].v)}, "Fsum");
+    const Motion& sub_trees = children[k + 1];
+    F = bind(Motion{add(sub_trees.w, f[k].w), add(sub_trees.v, f[k].v)}, "Fsum");
     tau[base.size() + k] = dot(axes_[k].w, F.w) + dot(axes_[k].v, F.v);
-    if (k > 0 || !base.empty()) F = bind(to_parent(placements_[k], F), "Fsum");
+    if (parent[k] >= 0 || !base.empty()) accumulate(children[static_cast<std::size_t>(parent[k] + 1)], bind(to_parent(placements_[k], F), "Fsum"), "Fsum");
   }
   if (!base.empty()) {
-    F = Motion{add(F.w, f0.w), add(F.v, f0.v)};
+    F = Motion{add(children[0].w, f0.w), add(children[0].v, f0.v)};
     for (std::size_t r = 0; r < base.size(); ++r) tau[r] = dot(base[r].w, F.w) + dot(base[r].v, F.v);
   }
   return tau;
@@ -141,21 +152,32 @@ std::vector<ex> SpatialRecursions::newton_euler_classical(const std::vector<ex>&
   // E (m dV_k) = m dV_(k-1) and the masses are summed instead of rotating their forces back.
   std::vector<Motion> f(n);
   std::vector<V3> link_dV(n);
+  const std::vector<int>& parent = model_.parents;
+  // The parents' state ([k + 1]: link k, [0]: the base) and which links carry others.
+  std::vector<V3> state_w(n + 1), state_dw(n + 1), state_dV(n + 1);
+  std::vector<std::array<ex, 9>> state_U(n + 1);
+  state_w[0] = w, state_dw[0] = dw, state_dV[0] = dV, state_U[0] = U;
+  std::vector<bool> has_children(n, false);
+  for (std::size_t k = 0; k < n; ++k)
+    if (parent[k] >= 0) has_children[static_cast<std::size_t>(parent[k])] = true;
   for (std::size_t k = 0; k < n; ++k) {
     const LocalTransform& X = placements_[k];
     const V3& z = axes_[k].w;
+    const std::size_t p = static_cast<std::size_t>(parent[k] + 1);
+    w = state_w[p], dw = state_dw[p], dV = state_dV[p], U = state_U[p];
     dV = bind(transpose_times(X.rotation, add(dV, U_times(X.offset))), "dV");
     link_dV[k] = dV;
     V3 w_parent = bind(transpose_times(X.rotation, w), "wp");
     w = bind(add(w_parent, scale(z, qd[k])), "w");
     dw = bind(add(transpose_times(X.rotation, dw), add(scale(z, qdd[k]), scale(cross(w_parent, z), qd[k]))), "dw");
     set_U();
+    state_w[k + 1] = w, state_dw[k + 1] = dw, state_dV[k + 1] = dV, state_U[k + 1] = U;
     const BodyInertia& I = bodies_[k + 1];
     Motion fk = body_force(I);
     fk.v = U_times(I.h);
-    // The last link's U serves only U MS; with a general MS, dw x MS + w x (w x MS) needs three
+    // A leaf's U serves only U MS; with a general MS, dw x MS + w x (w x MS) needs three
     // additions fewer (and three multiplications more) than forming U.
-    if (k + 1 == n && !I.h[0].is_zero() && !I.h[1].is_zero() && !I.h[2].is_zero())
+    if (!has_children[k] && !I.h[0].is_zero() && !I.h[1].is_zero() && !I.h[2].is_zero())
       fk.v = add(cross(dw, I.h), cross(w, bind(cross(w, I.h), "wh")));
     if (k < external_wrenches.size() && !external_wrenches[k].empty()) {
       const std::vector<ex>& e = external_wrenches[k];  // (fx, fy, fz, mx, my, mz), link frame
@@ -164,28 +186,31 @@ std::vector<ex> SpatialRecursions::newton_euler_classical(const std::vector<ex>&
     f[k] = fk;
   }
   std::vector<ex> tau(base.size() + n);
-  Motion total{{0, 0, 0}, {0, 0, 0}};
-  ex carried_mass = 0;
+  // children[k + 1]: link k's subtrees' forces in its frame, carried[k + 1] the masses whose
+  // m dV they still lack ([0]: the base's).
+  std::vector<Motion> children(n + 1, Motion{{0, 0, 0}, {0, 0, 0}});
+  std::vector<ex> carried(n + 1, ex(0));
   for (std::size_t k = n; k-- > 0;) {
-    carried_mass = bind(carried_mass + bodies_[k + 1].m, "Mc");
-    total = bind(Motion{add(f[k].w, total.w), add(f[k].v, total.v)}, "nf");
+    const ex carried_mass = bind(carried[k + 1] + bodies_[k + 1].m, "Mc");
+    Motion total = bind(Motion{add(f[k].w, children[k + 1].w), add(f[k].v, children[k + 1].v)}, "nf");
     tau[base.size() + k] = dot(axes_[k].w, total.w);
-    if (k == 0 && base.empty()) break;
-    if (k > 0 && is_zero(placements_[k].offset)) {
+    if (parent[k] < 0 && base.empty()) continue;
+    const std::size_t p = static_cast<std::size_t>(parent[k] + 1);
+    if (parent[k] >= 0 && is_zero(placements_[k].offset)) {
       const auto& E = placements_[k].rotation;
       auto times = [&](const V3& a) {
         return V3{E[0] * a[0] + E[1] * a[1] + E[2] * a[2], E[3] * a[0] + E[4] * a[1] + E[5] * a[2],
                   E[6] * a[0] + E[7] * a[1] + E[8] * a[2]};
       };
-      total = bind(Motion{times(total.w), times(total.v)}, "nf");
+      accumulate(children[p], bind(Motion{times(total.w), times(total.v)}, "nf"), "nf");
+      carried[p] = carried[p].is_zero() ? carried_mass : bind(carried[p] + carried_mass, "Mc");
       continue;
     }
     total.v = bind(add(total.v, scale(link_dV[k], carried_mass)), "nf");
-    carried_mass = 0;
-    total = bind(to_parent(placements_[k], total), "nf");
+    accumulate(children[p], bind(to_parent(placements_[k], total), "nf"), "nf");
   }
   if (!base.empty()) {
-    total = Motion{add(total.w, base_force.w), add(total.v, base_force.v)};
+    Motion total = Motion{add(children[0].w, base_force.w), add(children[0].v, base_force.v)};
     for (std::size_t r = 0; r < base.size(); ++r) tau[r] = dot(base[r].w, total.w) + dot(base[r].v, total.v);
   }
   return tau;

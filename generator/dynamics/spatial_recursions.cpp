@@ -25,6 +25,13 @@ SpatialRecursions::Motion SpatialRecursions::bind(const Motion& m, const std::st
   return {bind(m.w, stem), bind(m.v, stem)};
 }
 
+void SpatialRecursions::accumulate(Motion& into, const Motion& m, const std::string& stem) {
+  bool empty = true;
+  for (const V3* part : {&into.w, &into.v})
+    for (const ex& e : *part) empty = empty && e.is_zero();
+  into = empty ? m : bind(Motion{add(into.w, m.w), add(into.v, m.v)}, stem);
+}
+
 SpatialRecursions::SpatialRecursions(const KinematicModel& model, std::vector<ex> base_twist)
     : model_(model), base_twist_(std::move(base_twist)) {
   const std::size_t n = model.joints.size();
@@ -70,11 +77,13 @@ SpatialRecursions::SpatialRecursions(const KinematicModel& model, std::vector<ex
   }
   for (std::size_t k = 0; k < n; ++k) {
     const BodyKinematics& b = model.bodies[k + 1];
-    // Placement in the parent frame: depends on q_k only, read at q_0..q_(k-1) = 0.
+    // Placement in the parent frame: depends on q_k only, read at q_0..q_(k-1) = 0 (the
+    // ancestors of a tree's link come first, and the other joints do not move it).
     DagSubstitution before(zero_joints(k)), all(zero_joints(k + 1));
-    matrix parent_rotation = k == 0 ? matrix{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
-                                    : at(model.bodies[k].rotation, before);
-    matrix parent_origin = k == 0 ? matrix(3, 1) : at(model.bodies[k].origin, before);
+    const int parent = model.parents[k];
+    matrix parent_rotation = parent < 0 ? matrix{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
+                                        : at(model.bodies[static_cast<std::size_t>(parent) + 1].rotation, before);
+    matrix parent_origin = parent < 0 ? matrix(3, 1) : at(model.bodies[static_cast<std::size_t>(parent) + 1].origin, before);
     matrix parent_transpose = parent_rotation.transpose();
     matrix rotation = product(parent_transpose, at(b.rotation, before));
     matrix offset = product(parent_transpose, at(b.origin, before).sub(parent_origin));
@@ -196,31 +205,42 @@ matrix SpatialRecursions::inertia() {
   const bool floating = !base_twist_.empty();
   std::vector<Motion> base = base_columns();
   const std::size_t nb = base.size(), dim = nb + n;
+  const std::vector<int>& parent = model_.parents;
+  // H_ij = 0 unless one of i, j supports the other: between branches of a fixed base the
+  // entries stay exact zeros.
   matrix H(static_cast<unsigned>(dim), static_cast<unsigned>(dim));
-  // Composite inertia of links j..N in link j's frame, accumulated from the tip (CRBA).
-  BodyInertia composite{0, {0, 0, 0}, {0, 0, 0, 0, 0, 0}};
+  // Composite inertia of the subtree of link j in link j's frame, accumulated from the leaves
+  // (CRBA over the parent array): children[k + 1] holds the sum of link k's children's
+  // composites carried to its frame ([0]: the base's).
+  std::vector<BodyInertia> children(n + 1, BodyInertia{0, {0, 0, 0}, {0, 0, 0, 0, 0, 0}});
   std::vector<Motion> base_force(n);  // F_j carried down to the base-frame coordinates
+  BodyInertia composite;
   for (std::size_t j = n; j-- > 0;) {
     const BodyInertia& b = bodies_[j + 1];
+    composite = children[j + 1];
     composite.m = bind(composite.m + b.m, "Mc");
     composite.h = bind(add(composite.h, b.h), "hc");
     for (int e = 0; e < 6; ++e) composite.A[e] = bind(composite.A[e] + b.A[e], "Ac");
-    // F = I^c_j s_j, carried to the frames of links j-1, ..., 1: H_ij = s_i . F.
+    // F = I^c_j s_j, carried to the frames of j's ancestors: H_ij = s_i . F.
     Motion F = bind(apply(composite, axes_[j]), "F");
     H(nb + j, nb + j) = dot(axes_[j].w, F.w) + dot(axes_[j].v, F.v);
-    for (std::size_t i = j; i-- > 0;) {
-      F = bind(to_parent(placements_[i + 1], F), "F");
-      H(nb + i, nb + j) = H(nb + j, nb + i) = dot(axes_[i].w, F.w) + dot(axes_[i].v, F.v);
+    std::size_t root = j;
+    for (int i = parent[j]; i >= 0; i = parent[static_cast<std::size_t>(i)]) {
+      F = bind(to_parent(placements_[root], F), "F");
+      root = static_cast<std::size_t>(i);
+      H(nb + root, nb + j) = H(nb + j, nb + root) = dot(axes_[root].w, F.w) + dot(axes_[root].v, F.v);
     }
-    if (floating) base_force[j] = bind(to_parent(placements_[0], F), "F");
-    // Composite of links j..N in the parent's frame, for link j-1 (or the base).
-    if (j > 0 || floating) {
+    if (floating) base_force[j] = bind(to_parent(placements_[root], F), "F");
+    // The subtree's composite in the parent's frame, for the parent (or the base).
+    if (parent[j] >= 0 || floating) {
       BodyInertia moved = to_parent(placements_[j], composite);
-      composite.m = moved.m;
-      composite.h = bind(moved.h, "hc");
-      for (int e = 0; e < 6; ++e) composite.A[e] = bind(moved.A[e], "Ac");
+      BodyInertia& into = children[static_cast<std::size_t>(parent[j] + 1)];
+      into.m = into.m + moved.m;
+      into.h = bind(add(into.h, moved.h), "hc");
+      for (int e = 0; e < 6; ++e) into.A[e] = bind(into.A[e] + moved.A[e], "Ac");
     }
   }
+  composite = children[0];
   if (floating) {
     const BodyInertia& b0 = bodies_[0];
     composite.m = bind(composite.m + b0.m, "Mc");

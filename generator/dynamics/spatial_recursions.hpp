@@ -1,4 +1,5 @@
-// O(n) symbolic recursions over the serial chain, for kernels that are called in loops, in
+// O(n) symbolic recursions over the kinematic tree (serial chains included; parent array
+// lambda(k) = KinematicModel::parents), for kernels that are called in loops, in
 // LINK-LOCAL frames (Featherstone's spatial algebra; Khalil's customized Newton-Euler): every
 // body's quantities are expressed in its own frame, where its inertia is a constant and the
 // parent-to-child transform depends on its own joint only (a constant placement times the joint
@@ -108,6 +109,9 @@ class SpatialRecursions {
   V3 bind(const V3& v, const std::string& stem);
   Motion bind(const Motion& m, const std::string& stem);
   Motion apply(const BodyInertia& I, const Motion& s) const;  // momentum (angular, linear)
+  // into += m over a tree's children: the first child's vector is taken as it is (no binding),
+  // so a serial chain's recursion is the same sequence of bindings as before the parent array.
+  void accumulate(Motion& into, const Motion& m, const std::string& stem);
   std::vector<Motion> base_columns() const;
   // Link k's placement in its parent's frame (parent of link 1: the base-frame coordinates):
   // x_parent = rotation x_child + offset.

@@ -27,6 +27,18 @@ std::vector<Coordinate> KinematicModel::coordinates() const {
   return all;
 }
 
+bool KinematicModel::supports(std::size_t j, std::size_t k) const {
+  for (int a = static_cast<int>(k); a >= 0; a = parents[static_cast<std::size_t>(a)])
+    if (a == static_cast<int>(j)) return true;
+  return false;
+}
+
+bool KinematicModel::is_tree() const {
+  for (std::size_t k = 0; k < parents.size(); ++k)
+    if (parents[k] != static_cast<int>(k) - 1) return true;
+  return false;
+}
+
 KinematicModel build_kinematics(const RobotDescription& robot) {
   KinematicModel m;
   m.geometry = robot.geometry;
@@ -55,11 +67,14 @@ KinematicModel build_kinematics(const RobotDescription& robot) {
   m.bodies.push_back(base);
   m.total_mass = base.mass;
 
-  // Parent frame of joint 1 = mount frame.
-  matrix parent_rotation = placement_rotation(robot.mount);
-  matrix parent_origin = vec(robot.mount.xyz);
+  for (std::size_t k = 0; k < n_joints; ++k) m.parents.push_back(robot.parent(k));
   for (std::size_t k = 0; k < n_joints; ++k) {
     const LinkDescription& link = robot.links[k];
+    // Parent frame of a joint on the base: its branch's mount frame.
+    const int p = m.parents[k];
+    const JointPlacement& mount = link.mount ? *link.mount : robot.mount;
+    const matrix parent_rotation = p < 0 ? placement_rotation(mount) : m.bodies[static_cast<std::size_t>(p) + 1].rotation;
+    const matrix parent_origin = p < 0 ? vec(mount.xyz) : m.bodies[static_cast<std::size_t>(p) + 1].origin;
     const Coordinate& q = m.joints[k];
     const JointPlacement& pl = link.placement;
     matrix joint_rotation = parent_rotation.mul(placement_rotation(pl));
@@ -87,6 +102,7 @@ KinematicModel build_kinematics(const RobotDescription& robot) {
       rotor.linear_jacobian = matrix(3, n);
       rotor.angular_jacobian = matrix(3, n);
       for (std::size_t j = 0; j < k; ++j) {
+        if (p < 0 || !m.supports(j, static_cast<std::size_t>(p))) continue;  // the rotor rides on link p
         matrix v = m.joints[j].kind == CoordinateKind::revolute
                        ? cross(m.joint_axes[j], mat(rotor.com.sub(m.joint_origins[j])))
                        : m.joint_axes[j];
@@ -123,17 +139,17 @@ KinematicModel build_kinematics(const RobotDescription& robot) {
     m.joint_origins.push_back(joint_origin);
     m.total_mass += body.mass;
     m.bodies.push_back(body);
-    parent_rotation = body.rotation;
-    parent_origin = body.origin;
   }
-  // Tip of the last link: planar l_N + r_N along its x axis; spatial: its frame origin.
-  m.end_effector = m.bodies.back().origin.add(m.bodies.back().rotation.mul(vec(robot.tip)));
+  // Tip of the tip link (the last one): planar l_N + r_N along its x axis; spatial: its frame origin.
+  const std::size_t tip = robot.tip_index();
+  m.end_effector = m.bodies[tip + 1].origin.add(m.bodies[tip + 1].rotation.mul(vec(robot.tip)));
 
-  // Jacobians: column j of body k (j <= k).
+  // Jacobians: column j of body k (j an ancestor of k or k itself).
   auto jacobians = [&](const matrix& point, matrix& jv, matrix& jw, std::size_t last) {
     jv = matrix(3, n);
     jw = matrix(3, n);
     for (std::size_t j = 0; j <= last && j < n_joints; ++j) {
+      if (!m.supports(j, last)) continue;
       matrix v = m.joints[j].kind == CoordinateKind::revolute
                      ? cross(m.joint_axes[j], mat(point.sub(m.joint_origins[j])))
                      : m.joint_axes[j];
@@ -146,7 +162,16 @@ KinematicModel build_kinematics(const RobotDescription& robot) {
   for (std::size_t k = 1; k <= n_joints; ++k)
     jacobians(m.bodies[k].com, m.bodies[k].linear_jacobian, m.bodies[k].angular_jacobian, k - 1);
   matrix unused;
-  jacobians(m.end_effector, m.end_effector_jacobian, unused, n_joints - 1);
+  jacobians(m.end_effector, m.end_effector_jacobian, unused, tip);
+  for (const auto& e : robot.end_effectors) {
+    KinematicModel::Point point;
+    point.name = e.name;
+    point.link = e.link;
+    const BodyKinematics& b = m.bodies[static_cast<std::size_t>(e.link) + 1];
+    point.position = b.origin.add(b.rotation.mul(vec(e.xyz)));
+    jacobians(point.position, point.jacobian, unused, static_cast<std::size_t>(e.link));
+    m.end_effectors.push_back(point);
+  }
   return m;
 }
 

@@ -36,12 +36,26 @@ struct KinematicModel {
   std::vector<BodyKinematics> rotors;  // flexible joints: rotor k drives joint k, sits on link k-1
   std::vector<GiNaC::matrix> joint_axes;     // unit axis of joint k, base frame
   std::vector<GiNaC::matrix> joint_origins;  // a point on joint k's axis, base frame
-  GiNaC::matrix end_effector{3, 1};          // tip of the last link, base frame
+  GiNaC::matrix end_effector{3, 1};          // tip of the tip link (the last one), base frame
   GiNaC::matrix end_effector_jacobian{3, 1}; // 3 x N linear Jacobian of the tip (base at rest)
+  // Kinematic tree (Featherstone's lambda): parents[k] is the link joint k is mounted on (-1:
+  // the base); a serial chain has parents[k] = k - 1. Joint j moves body k iff j is k's ancestor.
+  std::vector<int> parents;
+  // Named end effectors of the description's end_effectors (empty without), base frame.
+  struct Point {
+    std::string name;
+    int link = 0;
+    GiNaC::matrix position{3, 1};
+    GiNaC::matrix jacobian{3, 1};  // 3 x N, base at rest
+  };
+  std::vector<Point> end_effectors;
   GiNaC::ex total_mass;                      // base + links + rotors
 
   // Non-base coordinates in Jacobian column order: joints, then motors (paper 2 eq. 11a).
   std::vector<Coordinate> coordinates() const;
+  // Is joint j on the path from the base to link k (j == k included)?
+  bool supports(std::size_t j, std::size_t k) const;
+  bool is_tree() const;
 };
 
 KinematicModel build_kinematics(const RobotDescription& robot);
