@@ -14,78 +14,9 @@ using Eigen::VectorXd;
 
 namespace {
 
-class ParameterValues {
- public:
-  ParameterValues(const RobotDescription& robot, const std::map<std::string, double>& overrides) {
-    for (const auto& [name, sym] : robot.symbols) {
-      auto it = overrides.find(name);
-      substitution_[sym] = it != overrides.end() ? GiNaC::ex(GiNaC::numeric(it->second)) : robot.symbol_defaults.at(name);
-    }
-    for (const auto& [name, value] : overrides)
-      if (!robot.symbols.count(name)) throw std::invalid_argument("unknown symbol " + name);
-  }
-  double operator()(const GiNaC::ex& e) const {
-    GiNaC::ex v = GiNaC::evalf(e.subs(substitution_));
-    if (!GiNaC::is_a<GiNaC::numeric>(v)) throw std::invalid_argument("parameter does not evaluate to a number");
-    return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-  }
-  double operator()(const Parameter& p) const { return (*this)(p.expr); }
-  Vector3d operator()(const Vector3P& v) const { return Vector3d((*this)(v[0]), (*this)(v[1]), (*this)(v[2])); }
-
- private:
-  GiNaC::exmap substitution_;
-};
-
-// URDF convention R = Rz(yaw) Ry(pitch) Rx(roll), in doubles (no exact snapping).
-Matrix3d rpy(const Vector3d& a) {
-  return (Eigen::AngleAxisd(a.z(), Vector3d::UnitZ()) * Eigen::AngleAxisd(a.y(), Vector3d::UnitY()) *
-          Eigen::AngleAxisd(a.x(), Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-NumericBody body(const InertialData& in, const ParameterValues& value, bool planar) {
-  NumericBody b;
-  b.mass = value(in.mass);
-  b.com = value(in.com);
-  if (planar) {
-    b.inertia(2, 2) = value(in.inertia[2]);  // planar bodies only have izz
-  } else {
-    // [ixx, iyy, izz, ixy, ixz, iyz]
-    double ixx = value(in.inertia[0]), iyy = value(in.inertia[1]), izz = value(in.inertia[2]);
-    double ixy = value(in.inertia[3]), ixz = value(in.inertia[4]), iyz = value(in.inertia[5]);
-    b.inertia << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
-  }
-  return b;
-}
-
 Matrix3d rotation_z(double angle) { return Eigen::AngleAxisd(angle, Vector3d::UnitZ()).toRotationMatrix(); }
 
 }  // namespace
-
-NumericRobot numeric_robot(const RobotDescription& robot, const std::map<std::string, double>& overrides) {
-  ParameterValues value(robot, overrides);
-  NumericRobot r;
-  r.planar = robot.geometry == Geometry::planar;
-  r.mode = robot.base.mode;
-  if (r.mode != BaseMode::fixed) {
-    r.base = body(robot.base.inertial, value, r.planar);
-    r.base.com.setZero();  // the base frame origin is the base CM by convention
-  }
-  r.mount_xyz = value(robot.mount.xyz);
-  r.mount_rotation = rpy(value(robot.mount.rpy));
-  for (const auto& link : robot.links) {
-    NumericJoint j;
-    j.xyz = value(link.placement.xyz);
-    j.rotation = rpy(value(link.placement.rpy));
-    j.axis = Vector3d(value(link.placement.axis[0]), value(link.placement.axis[1]), value(link.placement.axis[2]));
-    j.revolute = link.joint_type == JointType::revolute;
-    r.joints.push_back(j);
-    r.links.push_back(body(link.inertial, value, r.planar));
-  }
-  if (robot.gravity) r.gravity = value(*robot.gravity);
-  r.tip = value(robot.tip);
-  return r;
-}
 
 NewtonEulerResult newton_euler(const NumericRobot& robot, const BaseMotion& base, const VectorXd& q,
                                const VectorXd& qd, const VectorXd& qdd, bool with_gravity) {
@@ -107,19 +38,37 @@ NewtonEulerResult newton_euler(const NumericRobot& robot, const BaseMotion& base
   b0.mass = robot.base.mass;
   out.bodies.push_back(b0);
 
-  // Forward pass. The parent "frame" of joint 1 is the mount frame, rigidly on the base.
-  Matrix3d parent_rotation = base.rotation * robot.mount_rotation;
-  Vector3d parent_origin = base.position + base.rotation * robot.mount_xyz;
-  Vector3d parent_w = base.angular_velocity, parent_alpha = base.angular_acceleration;
-  Vector3d parent_v = base.velocity + parent_w.cross(parent_origin - base.position);
-  Vector3d parent_a = base.acceleration + parent_alpha.cross(parent_origin - base.position) +
-                      parent_w.cross(parent_w.cross(parent_origin - base.position));
-
+  // Forward pass, parents first. The parent "frame" of a joint on the base is its branch's
+  // mount frame, rigidly on the base.
+  std::vector<Matrix3d> rotations(n);
+  std::vector<Vector3d> origins(n), ws(n), alphas(n), vs(n), as(n);
   std::vector<Vector3d> joint_point(n), joint_axis(n), link_force(n), link_moment(n), cm(n);
   for (std::size_t k = 0; k < n; ++k) {
     const NumericJoint& joint = robot.joints[k];
     const NumericBody& link = robot.links[k];
     const Eigen::Index i = static_cast<Eigen::Index>(k);
+    const int p = robot.parent(k);
+    if (p >= static_cast<int>(k) || p < -1) throw std::invalid_argument("newton_euler: a joint's parent must be listed before it");
+    Matrix3d parent_rotation;
+    Vector3d parent_origin, parent_w, parent_alpha, parent_v, parent_a;
+    if (p < 0) {
+      const NumericMount mount = joint.mount.value_or(NumericMount{robot.mount_xyz, robot.mount_rotation});
+      parent_rotation = base.rotation * mount.rotation;
+      parent_origin = base.position + base.rotation * mount.xyz;
+      parent_w = base.angular_velocity;
+      parent_alpha = base.angular_acceleration;
+      parent_v = base.velocity + parent_w.cross(parent_origin - base.position);
+      parent_a = base.acceleration + parent_alpha.cross(parent_origin - base.position) +
+                 parent_w.cross(parent_w.cross(parent_origin - base.position));
+    } else {
+      const std::size_t pp = static_cast<std::size_t>(p);
+      parent_rotation = rotations[pp];
+      parent_origin = origins[pp];
+      parent_w = ws[pp];
+      parent_alpha = alphas[pp];
+      parent_v = vs[pp];
+      parent_a = as[pp];
+    }
     Vector3d r = parent_rotation * joint.xyz;
     Vector3d o_joint = parent_origin + r;
     Matrix3d joint_rotation = parent_rotation * joint.rotation;
@@ -165,31 +114,38 @@ NewtonEulerResult newton_euler(const NumericRobot& robot, const BaseMotion& base
     s.inertia = inertia;
     s.mass = link.mass;
     out.bodies.push_back(s);
-    parent_rotation = rotation;
-    parent_origin = origin;
-    parent_w = w;
-    parent_alpha = alpha;
-    parent_v = v;
-    parent_a = a;
+    rotations[k] = rotation;
+    origins[k] = origin;
+    ws[k] = w;
+    alphas[k] = alpha;
+    vs[k] = v;
+    as[k] = a;
   }
-  out.end_effector = parent_origin + parent_rotation * robot.tip;
+  const std::size_t tip = robot.tip_index();
+  out.end_effector = origins[tip] + rotations[tip] * robot.tip;
+  for (const auto& e : robot.end_effectors) out.end_effectors.push_back(origins[e.link] + rotations[e.link] * e.xyz);
 
-  // Backward pass: f, n = force and moment (about the joint point) that joint k transmits to
-  // the subtree of links k..N.
-  Vector3d f_next = Vector3d::Zero(), n_next = Vector3d::Zero(), p_next = Vector3d::Zero();
+  // Backward pass, children first: f, m = force and moment (about the joint point) that joint k
+  // transmits to its subtree. Each body collects from the joints mounted on it the sum of
+  // their forces, of their moments, and of the moments of their forces about its own reference
+  // point (its joint point; the base CM for the base, slot n).
+  std::vector<Vector3d> child_force(n + 1, Vector3d::Zero()), child_moment(n + 1, Vector3d::Zero()),
+      child_lever(n + 1, Vector3d::Zero());
   for (std::size_t kk = n; kk-- > 0;) {
-    Vector3d f = link_force[kk] + f_next;
-    Vector3d m = link_moment[kk] + (cm[kk] - joint_point[kk]).cross(link_force[kk]) + n_next +
-                 (p_next - joint_point[kk]).cross(f_next);
+    Vector3d f = link_force[kk] + child_force[kk];
+    Vector3d m = link_moment[kk] + (cm[kk] - joint_point[kk]).cross(link_force[kk]) + child_moment[kk] + child_lever[kk];
     out.joint_forces[static_cast<Eigen::Index>(kk)] = robot.joints[kk].revolute ? joint_axis[kk].dot(m) : joint_axis[kk].dot(f);
-    f_next = f;
-    n_next = m;
-    p_next = joint_point[kk];
+    const int p = robot.parent(kk);
+    const std::size_t slot = p < 0 ? n : static_cast<std::size_t>(p);
+    const Vector3d about = p < 0 ? base.position : joint_point[slot];
+    child_force[slot] += f;
+    child_moment[slot] += m;
+    child_lever[slot] += (joint_point[kk] - about).cross(f);
   }
-  // The base: its own Newton-Euler plus what joint 1 transmits, about the base CM.
-  out.base_force = robot.base.mass * (base.acceleration - g) + f_next;
+  // The base: its own Newton-Euler plus what the joints on it transmit, about the base CM.
+  out.base_force = robot.base.mass * (base.acceleration - g) + child_force[n];
   out.base_torque = b0.inertia * base.angular_acceleration + base.angular_velocity.cross(b0.inertia * base.angular_velocity) +
-                    n_next + (p_next - base.position).cross(f_next);
+                    child_moment[n] + child_lever[n];
   return out;
 }
 
@@ -285,6 +241,7 @@ ReferenceDynamics ReferenceModel::evaluate(const VectorXd& q, const VectorXd& qd
       NewtonEulerResult moving = newton_euler(robot_, rest, q, qd, VectorXd::Zero(n), false);
       out.bias = moving.joint_forces;
       out.end_effector = moving.end_effector;
+      out.end_effectors = moving.end_effectors;
       if (!robot_.gravity.isZero())
         out.gravity = newton_euler(robot_, rest, q, VectorXd::Zero(n), VectorXd::Zero(n), true).joint_forces;
       break;
@@ -320,10 +277,14 @@ ReferenceDynamics ReferenceModel::evaluate(const VectorXd& q, const VectorXd& qd
         out.bias = forces(moving);
         // the generator reports the tip in the base frame
         out.end_effector = rotation_z(q[2]).transpose() * (moving.end_effector - Vector3d(q[0], q[1], 0));
+        for (const Vector3d& e : moving.end_effectors)
+          out.end_effectors.push_back(rotation_z(q[2]).transpose() * (e - Vector3d(q[0], q[1], 0)));
       } else {
         out.H = full_inertia(q);
         out.bias = full_bias(q, qd);
-        out.end_effector = newton_euler(robot_, BaseMotion{}, q, VectorXd::Zero(n), VectorXd::Zero(n), false).end_effector;
+        const NewtonEulerResult at_rest = newton_euler(robot_, BaseMotion{}, q, VectorXd::Zero(n), VectorXd::Zero(n), false);
+        out.end_effector = at_rest.end_effector;
+        out.end_effectors = at_rest.end_effectors;
       }
       break;
     }
@@ -343,7 +304,9 @@ ReferenceDynamics ReferenceModel::evaluate(const VectorXd& q, const VectorXd& qd
       out.base_twist = nu.head(static_cast<Eigen::Index>(robot_.base_dim()));
       VectorXd c = full_bias(jq, nu);
       out.bias = c.tail(nr) - R.transpose() * eliminated.solve(c.head(ne));
-      out.end_effector = newton_euler(robot_, BaseMotion{}, jq, VectorXd::Zero(n), VectorXd::Zero(n), false).end_effector;
+      const NewtonEulerResult at_rest = newton_euler(robot_, BaseMotion{}, jq, VectorXd::Zero(n), VectorXd::Zero(n), false);
+      out.end_effector = at_rest.end_effector;
+      out.end_effectors = at_rest.end_effectors;
       break;
     }
   }

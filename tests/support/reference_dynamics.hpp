@@ -1,10 +1,13 @@
-// An independent numeric formulation of serial-chain dynamics, written from scratch with Eigen
+// An independent numeric formulation of serial-chain and kinematic-tree dynamics, written from scratch with Eigen
 // for the tests. It shares nothing with generator/model or generator/dynamics: it reads the
 // (validated) RobotDescription, substitutes the symbol defaults, and then works in doubles
 // with the classical recursive Newton-Euler algorithm (Luh, Walker & Paul 1980):
 //   * forward pass: link poses, angular velocities/accelerations and origin accelerations;
-//   * backward pass: the wrench each joint transmits; joint torques are its axis components,
-//     the base "joint" (floating and free-floating bases) gets the whole wrench.
+//   * backward pass: the wrench each joint transmits to its subtree (the link and every link
+//     mounted on it, directly or not); joint torques are its axis components, the base "joint"
+//     (floating and free-floating bases) gets the sum of the wrenches of every branch on it.
+// A tree is given by each joint's parent link (Featherstone's lambda(i) < i, links listed parents
+// first); a joint on the base sits in its branch's own mount frame.
 // The inertia matrix follows column by column from unit accelerations with zero velocity
 // (H e_j = RNEA(q, 0, e_j) without gravity), the bias C(q, qd) qd from RNEA with zero
 // acceleration, g(q) from RNEA at rest in the gravity field. For free-floating bases the base
@@ -36,7 +39,17 @@ struct NumericBody {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();   // about the CM, body axes
 };
 
+// The placement of a branch on the base: base frame -> the frame its first joint is placed in.
+struct NumericMount {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+};
+
 struct NumericJoint {
+  // The link this joint is mounted on (-1: the base); unset, the previous link (serial chain).
+  std::optional<int> parent;
+  // A joint on the base: its branch's mount; unset, the robot's mount.
+  std::optional<NumericMount> mount;
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();           // in the parent's frame
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // parent frame -> joint frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();          // joint frame
@@ -53,9 +66,19 @@ struct NumericRobot {
   std::vector<NumericJoint> joints;
   std::vector<NumericBody> links;
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // world (= base) frame, fixed bases
-  Eigen::Vector3d tip = Eigen::Vector3d::Zero();      // end-effector point, last link frame
+  Eigen::Vector3d tip = Eigen::Vector3d::Zero();      // end-effector point, tip link frame
+  int tip_link = -1;                                  // -1: the last link
+  struct Point {
+    std::string name;
+    std::size_t link = 0;
+    Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // in the link's frame
+  };
+  std::vector<Point> end_effectors;  // the description's named end effectors (file order)
 
   std::size_t joint_count() const { return joints.size(); }
+  // Parent link of joint k (-1: the base), the serial default resolved.
+  int parent(std::size_t k) const { return joints[k].parent.value_or(static_cast<int>(k) - 1); }
+  std::size_t tip_index() const { return tip_link < 0 ? joints.size() - 1 : static_cast<std::size_t>(tip_link); }
   // Size of the base twist in the model: 0 (fixed), planar 3 (vx, vy, w), spatial 6 (v, w).
   std::size_t base_dim() const { return mode == BaseMode::fixed ? 0 : (planar ? 3 : 6); }
 };
@@ -88,6 +111,7 @@ struct NewtonEulerResult {
   Eigen::VectorXd joint_forces;                           // joint torques / forces
   std::vector<BodyState> bodies;                          // [0] base, [k] link k
   Eigen::Vector3d end_effector = Eigen::Vector3d::Zero(); // world
+  std::vector<Eigen::Vector3d> end_effectors;             // world, NumericRobot::end_effectors order
 };
 
 // Recursive Newton-Euler: the generalized forces that produce the given motion.
@@ -110,6 +134,7 @@ struct ReferenceDynamics {
   Eigen::MatrixXd full_H;               // base twist (planar vx, vy, w; spatial v, w) first
   Eigen::VectorXd base_twist;           // whole base twist; free-floating: -H_bb^-1 H_bq qd
   Eigen::Vector3d end_effector = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> end_effectors;  // named end effectors, same frame as end_effector
 };
 
 class ReferenceModel {
