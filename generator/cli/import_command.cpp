@@ -1,5 +1,6 @@
 // recoverdyn import ROBOT.urdf [-o ROBOT.yaml] [--overlay OVERLAY.yaml] [--base-link L]
 //                   [--base-mode fixed|floating|free-floating|attitude-controlled] [--name N]
+//                   [--mimic reject|fixed|independent]
 // A URDF (through urdfdom) as a recoverdyn description (generator/description/urdf_reader.hpp),
 // completed by an optional overlay (overlay.hpp). The result is validated by the YAML reader
 // before anything is written; notes (ignored meshes, merged fixed joints) go to stderr.
@@ -24,7 +25,7 @@ struct ImportOptions {
   std::string urdf;
   std::string output;
   std::string overlay;
-  std::string base_link, base_mode, name, end_effector_link;
+  std::string base_link, base_mode, name, end_effector_link, mimic;
   bool quiet = false;
 };
 
@@ -49,6 +50,7 @@ int run_import(const ImportOptions& o) {
   if (!o.base_mode.empty()) overlay.options.base_mode = o.base_mode;
   if (!o.name.empty()) overlay.options.robot_name = o.name;
   if (!o.end_effector_link.empty()) overlay.options.end_effector_link = o.end_effector_link;
+  if (!o.mimic.empty()) overlay.options.mimic = *mimic_joints_from_text(o.mimic);
   UrdfImport imported = import_with_overlay(overlay, read_text(o.urdf));
   if (!o.base_mode.empty()) imported.description["base"]["mode"] = o.base_mode;
   std::string text = description_yaml_text(imported, o.urdf);
@@ -80,6 +82,9 @@ void register_import(CLI::App& app, CommandRunner& run) {
       ->check(CLI::IsMember({"fixed", "free-flying", "floating", "free-floating", "attitude-controlled", "reaction-wheel"}));
   sub->add_option("--name", o->name, "robot name (default: the URDF robot name)");
   sub->add_option("--end-effector-link", o->end_effector_link, "link whose origin is the tool point");
+  sub->add_option("--mimic", o->mimic,
+                  "mimic joints: reject (default), fixed (held at their offset) or independent (own coordinates)")
+      ->check(CLI::IsMember({"reject", "fixed", "independent"}));
   sub->add_flag("-q,--quiet", o->quiet, "no notes");
   sub->callback([o, &run] { run = [o] { return run_import(*o); }; });
 }

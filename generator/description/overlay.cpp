@@ -47,11 +47,16 @@ Overlay parse_common(const std::string& text, const std::string& file) {
     throw DescriptionError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
   }
   check_keys(o, o.root, "",
-             {"urdf", "robot", "description", "base_link", "end_effector_link", "base", "gravity", "motor_model",
+             {"urdf", "robot", "description", "base_link", "end_effector_link", "mimic", "base", "gravity", "motor_model",
               "symbols", "joints", "failed_joints"});
   if (YAML::Node n = o.root["robot"]; n.IsDefined()) o.options.robot_name = scalar(o, n, "robot");
   if (YAML::Node n = o.root["base_link"]; n.IsDefined()) o.options.base_link = scalar(o, n, "base_link");
   if (YAML::Node n = o.root["end_effector_link"]; n.IsDefined()) o.options.end_effector_link = scalar(o, n, "end_effector_link");
+  if (YAML::Node n = o.root["mimic"]; n.IsDefined()) {
+    auto mode = mimic_joints_from_text(scalar(o, n, "mimic"));
+    if (!mode) fail(o, n, "mimic", "expected reject, fixed or independent");
+    o.options.mimic = *mode;
+  }
   if (YAML::Node base = o.root["base"]; base.IsDefined()) {
     check_keys(o, base, "base", {"mode", "mass", "inertia", "actuated"});
     if (base["mode"].IsDefined()) o.options.base_mode = scalar(o, base["mode"], "base.mode");
@@ -217,6 +222,8 @@ RobotDescription with_exact_urdf_numbers(const Overlay& o, RobotDescription read
   }
   take_exact(o, read.mount, exact.mount, "mount");
   take_exact(read.tip, exact.tip);
+  for (std::size_t k = 0; k < read.end_effectors.size() && k < exact.end_effectors.size(); ++k)
+    take_exact(read.end_effectors[k].xyz, exact.end_effectors[k].xyz);
   // A moving base's mass and inertia come from the overlay when it gives them.
   YAML::Node base = o.root["base"];
   bool overlay_mass = base.IsDefined() && base["mass"].IsDefined();

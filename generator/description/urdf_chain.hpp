@@ -1,4 +1,4 @@
-// A URDF read through urdfdom into the serial chain recoverdyn models, with exact numbers:
+// A URDF read through urdfdom into the chain or tree recoverdyn models, with exact numbers:
 // fixed joints merged (the child's mass, CM and inertia join its parent body by the
 // parallel-axis theorem, joints below it placed through the fixed transform), every urdfdom
 // complaint turned into a DescriptionError at the URDF element's line. urdf_reader.cpp turns
@@ -53,6 +53,14 @@ struct MovingBody {
   MassProperties mass;
   std::optional<GiNaC::ex> damping, friction;
   std::vector<std::pair<std::string, Transform>> fixed_leaves;  // merged leaf links (tool frames)
+  int parent = -1;  // index in Chain::bodies of the body this joint is mounted on; -1: the base
+};
+
+// A point of a body of a tree (end_effectors of the description).
+struct EndEffectorPoint {
+  std::string name;
+  std::size_t body = 0;  // index in Chain::bodies
+  GiNaC::matrix xyz{3, 1};
 };
 
 struct Chain {
@@ -61,8 +69,10 @@ struct Chain {
   std::string base_mode;   // as given (fixed, floating, free-floating, ...)
   bool moving_base = false;
   MovingBody base;
-  std::vector<MovingBody> bodies;
-  std::optional<GiNaC::matrix> tool;  // end-effector point in the last body's frame
+  std::vector<MovingBody> bodies;  // parents first (depth first, children in document order)
+  bool tree = false;               // some body's parent is not the body before it
+  std::optional<GiNaC::matrix> tool;  // end-effector point in the last body's frame (serial chains)
+  std::vector<EndEffectorPoint> end_effectors;  // trees: one per leaf (the first is the tip)
   std::vector<std::string> notes;
 };
 

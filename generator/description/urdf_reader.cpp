@@ -123,9 +123,17 @@ RobotDescription description_of(const Chain& chain) {
     l.line = b.line;
     if (b.damping) l.viscous_friction = constant(*b.damping);
     if (b.friction) l.coulomb_friction = constant(*b.friction);
+    if (chain.tree && b.parent != static_cast<int>(d.links.size()) - 1) l.parent = b.parent;
     d.links.push_back(l);
   }
   d.tip = vector_of(chain.tool.value_or(matrix(3, 1)));
+  // A tree: every leaf's point (the YAML reader's end_effectors: the first is also the tip).
+  for (const auto& e : chain.end_effectors)
+    d.end_effectors.push_back(EndEffectorDescription{e.name, static_cast<int>(e.body), vector_of(e.xyz), chain.bodies[e.body].line});
+  if (!d.end_effectors.empty()) {
+    d.tip = d.end_effectors.front().xyz;
+    d.tip_link = d.end_effectors.front().link;
+  }
   return d;
 }
 
@@ -174,6 +182,8 @@ YAML::Node description_tree(const Chain& chain) {
   for (const MovingBody& b : chain.bodies) {
     YAML::Node l;
     l["name"] = b.link_name;
+    if (chain.tree && b.parent != static_cast<int>(links.size()) - 1)
+      l["parent"] = b.parent < 0 ? std::string("base") : chain.bodies[static_cast<std::size_t>(b.parent)].link_name;
     YAML::Node joint;
     joint["name"] = b.joint_name;
     joint["type"] = b.joint_type;
@@ -202,6 +212,17 @@ YAML::Node description_tree(const Chain& chain) {
     ee.SetStyle(YAML::EmitterStyle::Flow);
     root["end_effector"] = ee;
   }
+  if (!chain.end_effectors.empty()) {
+    YAML::Node points;
+    for (const auto& e : chain.end_effectors) {
+      YAML::Node point;
+      point["link"] = chain.bodies[e.body].link_name;
+      point["xyz"] = vector_node(e.xyz);
+      point.SetStyle(YAML::EmitterStyle::Flow);
+      points[e.name] = point;
+    }
+    root["end_effectors"] = points;
+  }
   return root;
 }
 
@@ -219,6 +240,13 @@ std::string description_yaml_text(const UrdfImport& imported, const std::string&
   std::string text = "# Imported by `recoverdyn import` from " + source + "\n";
   for (const auto& note : imported.notes) text += "# note: " + note + "\n";
   return text + out.c_str() + "\n";
+}
+
+std::optional<MimicJoints> mimic_joints_from_text(const std::string& text) {
+  if (text == "reject") return MimicJoints::reject;
+  if (text == "fixed") return MimicJoints::fixed;
+  if (text == "independent") return MimicJoints::independent;
+  return std::nullopt;
 }
 
 bool is_urdf_path(const std::string& path) {

@@ -120,8 +120,9 @@ TEST_CASE("URDF features recoverdyn cannot model are rejected with a reason", "[
           "joint type not supported");
   rejects("<robot name='x'><link name='a'/><link name='b'>" + link + "</link><link name='c'>" + link +
               "</link><joint name='j1' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/><limit effort='1' velocity='1'/></joint>"
-              "<joint name='j2' type='revolute'><parent link='a'/><child link='c'/><axis xyz='0 0 1'/><limit effort='1' velocity='1'/></joint></robot>",
-          "branches");
+              "<joint name='j2' type='revolute'><parent link='a'/><child link='c'/><axis xyz='0 0 1'/><limit effort='1' velocity='1'/>"
+              "<mimic joint='j1' multiplier='2' offset='0.5'/></joint></robot>",
+          "a mimic joint (q = 2 j1 + 0.5) is not supported as a constraint");
   rejects("<robot name='x'><link name='a'/><link name='b'>" + link +
               "</link><joint name='j' type='continuous'><parent link='a'/><child link='b'/><axis xyz='0.7071 0.7071 0'/></joint></robot>",
           "exact unit vector");
