@@ -31,6 +31,20 @@ TEST_CASE("DART: a 0.1 mm CM error is detected on every robot", "[peers][dart][n
     SECTION(robot) { check_disagreement_detected(robot, make_dart_peer, 206); }
 }
 
+// Kinematic trees (tests/peers/data/peer_tree_*.yaml, the robots of the tree dynamics tests): two
+// arms on the base with their own mounts, two fingers on a middle link (one prismatic); the
+// peer's bodies nested by parent, its dofs mapped back to recoverdyn's parents-first order.
+TEST_CASE("DART: kinematic trees, fixed in gravity and free-floating, planar and spatial", "[peers][dart][tree]") {
+  for (const char* robot : {"peer_tree_planar_fixed", "peer_tree_planar_free_floating", "peer_tree_spatial_fixed",
+                             "peer_tree_spatial_free_floating"})
+    SECTION(robot) { check_agreement(robot, make_dart_peer, 207); }
+}
+
+TEST_CASE("DART: a 0.1 mm CM error is detected on a tree", "[peers][dart][tree][negative]") {
+  for (const char* robot : {"peer_tree_spatial_fixed", "peer_tree_spatial_free_floating"})
+    SECTION(robot) { check_disagreement_detected(robot, make_dart_peer, 208); }
+}
+
 #else
 
 TEST_CASE("DART cross-validation", "[peers][dart]") {

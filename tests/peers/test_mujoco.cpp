@@ -31,6 +31,20 @@ TEST_CASE("MuJoCo: a 0.1 mm CM error is detected", "[peers][mujoco][negative]") 
     SECTION(robot) { check_disagreement_detected(robot, make_mujoco_peer, 106); }
 }
 
+// Kinematic trees (tests/peers/data/peer_tree_*.yaml, the robots of the tree dynamics tests): two
+// arms on the base with their own mounts, two fingers on a middle link (one prismatic); the
+// peer's bodies nested by parent, its dofs mapped back to recoverdyn's parents-first order.
+TEST_CASE("MuJoCo: kinematic trees, fixed in gravity and free-floating, planar and spatial", "[peers][mujoco][tree]") {
+  for (const char* robot : {"peer_tree_planar_fixed", "peer_tree_planar_free_floating", "peer_tree_spatial_fixed",
+                             "peer_tree_spatial_free_floating"})
+    SECTION(robot) { check_agreement(robot, make_mujoco_peer, 107); }
+}
+
+TEST_CASE("MuJoCo: a 0.1 mm CM error is detected on a tree", "[peers][mujoco][tree][negative]") {
+  for (const char* robot : {"peer_tree_spatial_fixed", "peer_tree_spatial_free_floating"})
+    SECTION(robot) { check_disagreement_detected(robot, make_mujoco_peer, 108); }
+}
+
 #else
 
 TEST_CASE("MuJoCo cross-validation", "[peers][mujoco]") {

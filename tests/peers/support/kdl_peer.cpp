@@ -29,6 +29,8 @@ KDL::RigidBodyInertia kdl(const PeerBody& b) {
 
 KDL::Chain make_kdl_chain(const PeerRobot& robot) {
   if (robot.moving_base()) throw std::invalid_argument("the KDL peer models fixed bases only");
+  for (std::size_t k = 0; k < robot.links.size(); ++k)
+    if (robot.parent(k) != static_cast<int>(k) - 1) throw std::invalid_argument("the KDL peer models serial chains only (a KDL::Chain)");
   KDL::Chain c;
   for (const PeerLink& link : robot.links) {
     // Rotation about (or translation along) the placed axis through the placed origin, both in

@@ -11,6 +11,7 @@
 #include <random>
 #include <stdexcept>
 #include <unistd.h>
+#include <vector>
 
 namespace recoverdyn::peers {
 
@@ -63,6 +64,16 @@ class MujocoPeer final : public PeerEngine {
     if (!model_) throw std::runtime_error(std::string("MuJoCo rejected the model: ") + error + "\n" + xml);
     data_ = mj_makeData(model_);
     if (model_->nv != velocity_dim()) throw std::logic_error("MuJoCo model has an unexpected number of dofs");
+    // MuJoCo numbers the dofs depth-first through the body tree; recoverdyn lists the links
+    // parents first. The same for a chain, not for a tree: the engine's index of every joint.
+    const int base_dofs = floating_ ? 6 : 0;
+    for (int i = 0; i < base_dofs; ++i) dof_.push_back(i);
+    for (const PeerLink& link : robot.links) {
+      const int id = mj_name2id(model_, mjOBJ_JOINT, link.joint_name.c_str());
+      if (id < 0) throw std::logic_error("MuJoCo model has no joint " + link.joint_name);
+      qpos_.push_back(model_->jnt_qposadr[id]);
+      dof_.push_back(model_->jnt_dofadr[id]);
+    }
   }
   ~MujocoPeer() override {
     if (data_) mj_deleteData(data_);
@@ -82,8 +93,8 @@ class MujocoPeer final : public PeerEngine {
       const double pose[7] = {base.position.x(), base.position.y(), base.position.z(), quat.w(), quat.x(), quat.y(), quat.z()};
       for (double v : pose) data_->qpos[p++] = v;
     }
-    for (int i = 0; i < joints_; ++i) data_->qpos[p + i] = q[i];
-    for (int i = 0; i < velocity_dim(); ++i) data_->qvel[i] = nu[i];
+    for (int i = 0; i < joints_; ++i) data_->qpos[qpos_[i]] = q[i];
+    for (int i = 0; i < velocity_dim(); ++i) data_->qvel[dof_[i]] = nu[i];
     // Position stage (CRBA -> qM) and velocity stage (RNE without acceleration -> qfrc_bias).
     mj_forward(model_, data_);
   }
@@ -92,9 +103,16 @@ class MujocoPeer final : public PeerEngine {
     const int n = model_->nv;
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M(n, n);
     mj_fullM(model_, M.data(), data_->qM);
-    return M;
+    Eigen::MatrixXd out(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) out(i, j) = M(dof_[i], dof_[j]);
+    return out;
   }
-  Eigen::VectorXd bias() override { return Eigen::Map<const Eigen::VectorXd>(data_->qfrc_bias, model_->nv); }
+  Eigen::VectorXd bias() override {
+    Eigen::VectorXd out(model_->nv);
+    for (int i = 0; i < model_->nv; ++i) out[i] = data_->qfrc_bias[dof_[i]];
+    return out;
+  }
 
   // [R v; w]: linear part in the world frame, angular part in the body frame.
   Matrix6d base_velocity_map(const BasePose& base) const override {
@@ -114,9 +132,28 @@ class MujocoPeer final : public PeerEngine {
  private:
   bool floating_;
   int joints_;
+  std::vector<int> qpos_, dof_;  // MuJoCo's qpos address of link k's joint; dof of velocity i
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
 };
+
+// The bodies of the links mounted on `parent` (-1: the base), each with its subtree nested in it.
+std::string link_bodies(const PeerRobot& robot, int parent, const std::string& indent) {
+  std::string xml;
+  for (std::size_t k = 0; k < robot.links.size(); ++k) {
+    if (robot.parent(k) != parent) continue;
+    const PeerLink& link = robot.links[k];
+    xml += indent + fmt::format("<body name=\"{}\" {}>\n", link.body_name, frame(link.placement));
+    // A slide joint moves the body frame along the axis: placement * Trans(q a), as a hinge
+    // gives placement * Rot(a, q). No range is given: the states sampled are not limited.
+    xml += indent + fmt::format("  <joint name=\"{}\" type=\"{}\" pos=\"0 0 0\" axis=\"{}\"/>\n", link.joint_name,
+                                link.prismatic ? "slide" : "hinge", numbers({link.axis.x(), link.axis.y(), link.axis.z()}));
+    xml += indent + "  " + inertial(link.body) + "\n";
+    xml += link_bodies(robot, static_cast<int>(k), indent + "  ");
+    xml += indent + "</body>\n";
+  }
+  return xml;
+}
 
 }  // namespace
 
@@ -127,27 +164,14 @@ std::string mujoco_mjcf(const PeerRobot& robot) {
   xml += fmt::format("  <option gravity=\"{}\"/>\n", numbers({robot.gravity.x(), robot.gravity.y(), robot.gravity.z()}));
   xml += "  <worldbody>\n";
   std::string indent = "    ";
-  int open = 0;
   if (robot.moving_base()) {
     xml += indent + "<body name=\"base\" pos=\"0 0 0\">\n";
     xml += indent + "  <freejoint name=\"base\"/>\n";
     xml += indent + "  " + inertial(robot.base) + "\n";
-    indent += "  ";
-    ++open;
-  }
-  for (const PeerLink& link : robot.links) {
-    xml += indent + fmt::format("<body name=\"{}\" {}>\n", link.body_name, frame(link.placement));
-    // A slide joint moves the body frame along the axis: placement * Trans(q a), as a hinge
-    // gives placement * Rot(a, q). No range is given: the states sampled are not limited.
-    xml += indent + fmt::format("  <joint name=\"{}\" type=\"{}\" pos=\"0 0 0\" axis=\"{}\"/>\n", link.joint_name,
-                                link.prismatic ? "slide" : "hinge", numbers({link.axis.x(), link.axis.y(), link.axis.z()}));
-    xml += indent + "  " + inertial(link.body) + "\n";
-    indent += "  ";
-    ++open;
-  }
-  for (; open > 0; --open) {
-    indent.resize(indent.size() - 2);
+    xml += link_bodies(robot, -1, indent + "  ");
     xml += indent + "</body>\n";
+  } else {
+    xml += link_bodies(robot, -1, indent);
   }
   xml += "  </worldbody>\n</mujoco>\n";
   return xml;

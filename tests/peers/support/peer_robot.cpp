@@ -75,8 +75,9 @@ PeerRobot peer_robot_from_description(const RobotDescription& robot) {
     PeerLink p;
     p.body_name = link.name;
     p.joint_name = link.joint_name;
+    p.parent = robot.parent(k);
     p.placement = transform(link.placement, defaults);
-    if (k == 0) p.placement = mount * p.placement;
+    if (*p.parent < 0) p.placement = (link.mount ? transform(*link.mount, defaults) : mount) * p.placement;
     p.axis = {value(link.placement.axis[0]), value(link.placement.axis[1]), value(link.placement.axis[2])};
     p.prismatic = link.joint_type == JointType::prismatic;
     p.body = body(link.inertial, r.planar, defaults);

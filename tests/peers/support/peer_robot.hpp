@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,12 @@ struct PeerBody {
 struct PeerLink {
   std::string body_name;
   std::string joint_name;
-  // Parent frame -> joint frame (before the joint rotation). For link 1 the mount is folded in
-  // (base frame, or world for a fixed base -> joint 1).
+  // The link this joint is mounted on (-1: the base, or the world for a fixed base); unset, the
+  // previous link (a serial chain). Links are listed parents first (a kinematic tree's lambda).
+  std::optional<int> parent;
+  // Parent frame -> joint frame (before the joint rotation). For a link on the base the mount
+  // (its branch's own, else the description's) is folded in (base frame, or world for a fixed
+  // base -> the joint).
   Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit axis in the joint frame
   // Revolute: link frame = joint frame * Rot(axis, q); prismatic: joint frame * Trans(q axis).
@@ -43,6 +48,7 @@ struct PeerRobot {
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // world frame
   bool moving_base() const { return base_mode != BaseMode::fixed; }
   int joint_count() const { return static_cast<int>(links.size()); }
+  int parent(std::size_t k) const { return links[k].parent.value_or(static_cast<int>(k) - 1); }
 };
 
 // Planar descriptions only carry izz; the 3-D peer model uses diag(0.6 izz, 0.6 izz, izz) as
