@@ -11,6 +11,7 @@
 //                    from the HTML index without a plug-in.
 // Columns are found by name (see `recoverdyn simulate`), so any robot's run can be plotted.
 #include "generator/cli/cli_common.hpp"
+#include "generator/cli/plot_figure.hpp"
 
 #include <fmt/format.h>
 
@@ -91,10 +92,14 @@ std::vector<std::string> coordinates(const Table& t) {
   return out;
 }
 
-// One animation frame: the polyline base CM -> joints -> end effector, the spacecraft outline
-// (planar runs with theta0) and the index of the last CSV row shown.
+using Polyline = std::vector<std::pair<double, double>>;
+
+// One animation frame: a polyline per branch of the stick figure (a serial chain: base CM ->
+// joints -> end effector), the spacecraft outline (planar runs with theta0) and the index of the
+// last CSV row shown.
 struct MotionFrame {
-  std::vector<std::pair<double, double>> arm, base;
+  std::vector<Polyline> arms;
+  Polyline base;
   std::size_t row = 0;
 };
 
@@ -111,7 +116,7 @@ std::vector<std::pair<double, double>> spacecraft_outline(const Table& t, const 
   return out;
 }
 
-std::vector<MotionFrame> motion_frames(const Table& t, const std::vector<std::string>& chain, int count) {
+std::vector<MotionFrame> motion_frames(const Table& t, const StickFigure& figure, int count) {
   std::vector<MotionFrame> frames;
   const std::size_t n = t.rows.size();
   count = std::max(2, count);
@@ -119,7 +124,10 @@ std::vector<MotionFrame> motion_frames(const Table& t, const std::vector<std::st
     MotionFrame frame;
     frame.row = static_cast<std::size_t>(std::llround(static_cast<double>(f) * static_cast<double>(n - 1) / (count - 1)));
     const auto& row = t.rows[frame.row];
-    for (const auto& p : chain) frame.arm.emplace_back(row[t.index(p + "_x")], row[t.index(p + "_y")]);
+    for (const auto& branch : figure.branches) {
+      frame.arms.emplace_back();
+      for (const auto& p : branch) frame.arms.back().emplace_back(row[t.index(p + "_x")], row[t.index(p + "_y")]);
+    }
     frame.base = spacecraft_outline(t, row);
     frames.push_back(std::move(frame));
   }
@@ -146,10 +154,10 @@ std::string svg_points(const std::vector<std::pair<double, double>>& pts, const 
 
 // The animated SVG: one polyline per drawn object whose `points` attribute steps through the
 // frames (calcMode discrete), the travelled end-effector path growing with them.
-std::string animated_svg(const Table& t, const std::vector<MotionFrame>& frames, const Box& box, double seconds,
-                         const std::string& title) {
+std::string animated_svg(const Table& t, const StickFigure& figure, const std::vector<MotionFrame>& frames,
+                         const Box& box, double seconds, const std::string& title) {
   const double width = 800, scale = width / (box.x1 - box.x0), height = (box.y1 - box.y0) * scale;
-  const int ex = t.index("ee_x"), ey = t.index("ee_y"), dx = t.index("ee_x_des"), dy = t.index("ee_y_des");
+  const int dx = t.index("ee_x_des"), dy = t.index("ee_y_des");
   const int time = t.index("t");
   std::string svg = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -174,19 +182,24 @@ std::string animated_svg(const Table& t, const std::vector<MotionFrame>& frames,
     svg += fmt::format("<polyline fill=\"none\" stroke=\"#999999\" stroke-dasharray=\"6 4\" stroke-width=\"1\" points=\"{}\"/>\n",
                        svg_points(desired, box, scale));
   }
-  std::vector<std::string> path_values, arm_values, base_values;
+  std::vector<std::vector<std::string>> path_values(figure.paths.size()), arm_values(figure.branches.size());
+  std::vector<std::string> base_values;
   for (const auto& f : frames) {
-    std::vector<std::pair<double, double>> travelled;
-    const std::size_t stride = std::max<std::size_t>(1, f.row / 400);  // at most ~400 points per frame
-    for (std::size_t r = 0; r <= f.row; r += stride) travelled.emplace_back(t.rows[r][ex], t.rows[r][ey]);
-    travelled.emplace_back(t.rows[f.row][ex], t.rows[f.row][ey]);
-    path_values.push_back(svg_points(travelled, box, scale));
-    arm_values.push_back(svg_points(f.arm, box, scale));
+    for (std::size_t k = 0; k < figure.paths.size(); ++k) {
+      const int ex = t.index(figure.paths[k] + "_x"), ey = t.index(figure.paths[k] + "_y");
+      Polyline travelled;
+      const std::size_t stride = std::max<std::size_t>(1, f.row / 400);  // at most ~400 points per frame
+      for (std::size_t r = 0; r <= f.row; r += stride) travelled.emplace_back(t.rows[r][ex], t.rows[r][ey]);
+      travelled.emplace_back(t.rows[f.row][ex], t.rows[f.row][ey]);
+      path_values[k].push_back(svg_points(travelled, box, scale));
+    }
+    for (std::size_t b = 0; b < f.arms.size(); ++b) arm_values[b].push_back(svg_points(f.arms[b], box, scale));
     if (!f.base.empty()) base_values.push_back(svg_points(f.base, box, scale));
   }
-  animate("polyline", "fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\"", path_values);
+  for (const auto& values : path_values) animate("polyline", "fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\"", values);
   if (!base_values.empty()) animate("polyline", "fill=\"#f4cccc\" stroke=\"#d62728\" stroke-width=\"2\"", base_values);
-  animate("polyline", "fill=\"none\" stroke=\"#444444\" stroke-width=\"4\" stroke-linejoin=\"round\"", arm_values);
+  for (const auto& values : arm_values)
+    animate("polyline", "fill=\"none\" stroke=\"#444444\" stroke-width=\"4\" stroke-linejoin=\"round\"", values);
   // The clock: one <text> per frame, each visible during its own key-time interval.
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const double begin = seconds * static_cast<double>(k) / static_cast<double>(frames.size());
@@ -221,49 +234,63 @@ int run_plot(const PlotOptions& o) {
       data << "\n";
     }
   }
-  // Motion: stick figures base CM -> joint 1 -> ... -> end effector, the spacecraft as a square
-  // of half-side |joint 1 - base CM| turned by theta0 (planar), and the end-effector path.
-  std::vector<std::string> chain{"base"};
-  for (int k = 1; t.index(fmt::format("joint{}_x", k)) >= 0; ++k) chain.push_back(fmt::format("joint{}", k));
-  chain.push_back("ee");
+  // Motion: stick figures base CM -> joint 1 -> ... -> end effector, branch by branch for a
+  // tree (plot_figure.hpp), the spacecraft as a square of half-side |joint 1 - base CM| turned
+  // by theta0 (planar), and the end-effector paths.
+  const StickFigure figure = stick_figure(t.columns, t.rows.front());
+  const bool jointed = t.index("joint1_x") >= 0;
   const bool have_positions = t.index("ee_x") >= 0 && t.index("base_x") >= 0;
   const bool spatial = t.index("ee_z") >= 0;
   const int theta = t.index("theta0");
   if (have_positions) {
-    std::ofstream sticks(work / "sticks.dat"), path(work / "path.dat"), bodies(work / "base.dat");
-    for (const MotionFrame& frame : motion_frames(t, chain, o.figures)) {
-      for (const auto& [x, y] : frame.arm) sticks << x << " " << y << "\n";
-      sticks << "\n";
-      if (chain.size() > 2 && !frame.base.empty()) {
+    std::ofstream sticks(work / "sticks.dat"), bodies(work / "base.dat");
+    for (const MotionFrame& frame : motion_frames(t, figure, o.figures)) {
+      for (const auto& arm : frame.arms) {
+        for (const auto& [x, y] : arm) sticks << x << " " << y << "\n";
+        sticks << "\n";
+      }
+      if (jointed && !frame.base.empty()) {
         for (const auto& [x, y] : frame.base) bodies << x << " " << y << "\n";
         bodies << "\n";
       }
     }
-    for (const auto& row : t.rows) path << row[t.index("ee_x")] << " " << row[t.index("ee_y")] << "\n";
+    for (std::size_t k = 0; k < figure.paths.size(); ++k) {
+      std::ofstream path(work / path_file(k));
+      const int x = t.index(figure.paths[k] + "_x"), y = t.index(figure.paths[k] + "_y");
+      for (const auto& row : t.rows) path << row[x] << " " << row[y] << "\n";
+    }
   }
   std::string animation_script;
   std::string animation_svg;
   if (have_positions && o.animation_frames > 0) {
-    const std::vector<MotionFrame> frames = motion_frames(t, chain, o.animation_frames);
+    const std::vector<MotionFrame> frames = motion_frames(t, figure, o.animation_frames);
     Box box;
     for (const auto& row : t.rows) {
-      for (const auto& p : chain) box.add(row[t.index(p + "_x")], row[t.index(p + "_y")]);
+      for (const auto& branch : figure.branches)
+        for (const auto& p : branch) box.add(row[t.index(p + "_x")], row[t.index(p + "_y")]);
       for (const auto& [x, y] : spacecraft_outline(t, row)) box.add(x, y);
       if (t.index("ee_x_des") >= 0) box.add(row[t.index("ee_x_des")], row[t.index("ee_y_des")]);
     }
     box.pad();
     const bool desired = t.index("ee_x_des") >= 0 && t.index("ee_y_des") >= 0;
     {
-      // gnuplot data: block 3k = arm, 3k+1 = spacecraft, 3k+2 = travelled path of frame k.
+      // gnuplot data: block S k = arm (its branches apart by blank lines), S k + 1 = spacecraft,
+      // S k + 2 + p = travelled path p of frame k, S = 2 + number of paths.
       std::ofstream data(work / "animation.dat");
       for (const MotionFrame& f : frames) {
-        for (const auto& [x, y] : f.arm) data << x << " " << y << "\n";
+        for (std::size_t b = 0; b < f.arms.size(); ++b) {
+          if (b) data << "\n";
+          for (const auto& [x, y] : f.arms[b]) data << x << " " << y << "\n";
+        }
         data << "\n\n";
         for (const auto& [x, y] : f.base) data << x << " " << y << "\n";
         if (f.base.empty()) data << "NaN NaN\n";
         data << "\n\n";
-        for (std::size_t r = 0; r <= f.row; ++r) data << t.rows[r][t.index("ee_x")] << " " << t.rows[r][t.index("ee_y")] << "\n";
-        data << "\n\n";
+        for (const auto& point : figure.paths) {
+          const int x = t.index(point + "_x"), y = t.index(point + "_y");
+          for (std::size_t r = 0; r <= f.row; ++r) data << t.rows[r][x] << " " << t.rows[r][y] << "\n";
+          data << "\n\n";
+        }
       }
       if (desired) {
         std::ofstream des(work / "desired.dat");
@@ -286,10 +313,14 @@ int run_plot(const PlotOptions& o) {
     animation_script += fmt::format("do for [k=0:{}] {{\n  set title sprintf('%s: motion, t = %s s', {}, word(clock, k+1))\n  plot ", frames.size() - 1,
                                     quote(title));
     if (desired) animation_script += fmt::format("{} with lines dt 2 lc rgb '#999999' title 'desired path', ", quote((work / "desired.dat").string()));
-    animation_script += fmt::format("{} index 3*k+2 with lines lw 1.5 lc rgb '#1f77b4' title 'end-effector path', ", data);
-    animation_script += fmt::format("{} index 3*k+1 with lines lw 2 lc rgb '#d62728' title 'spacecraft', ", data);
-    animation_script += fmt::format("{} index 3*k with linespoints lw 3 pt 7 ps 0.8 lc rgb '#444444' title 'arm'\n}}\nunset output\n", data);
-    animation_svg = animated_svg(t, frames, box, o.animation_seconds, title);
+    const std::size_t stride = 2 + figure.paths.size();
+    for (std::size_t k = 0; k < figure.paths.size(); ++k)
+      animation_script += fmt::format("{} index {}*k+{} with lines lw 1.5 lc rgb {} title {}, ", data, stride, 2 + k,
+                                      quote(path_colour(k)), quote(path_title(figure, k)));
+    animation_script += fmt::format("{} index {}*k+1 with lines lw 2 lc rgb '#d62728' title 'spacecraft', ", data, stride);
+    animation_script += fmt::format("{} index {}*k with linespoints lw 3 pt 7 ps 0.8 lc rgb '#444444' title 'arm'\n}}\nunset output\n",
+                                    data, stride);
+    animation_svg = animated_svg(t, figure, frames, box, o.animation_seconds, title);
     std::ofstream(work / "animation.svg") << animation_svg;
   }
 
@@ -311,7 +342,9 @@ int run_plot(const PlotOptions& o) {
       script += fmt::format("set terminal {} noenhanced\nset output {}\n", terminal, quote((work / ("motion." + ext)).string()));
       script += fmt::format("set title {}\nset size ratio -1\nset grid\nset key outside right\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nplot ",
                             quote(title + (spatial ? ": inertial motion (x-y projection)" : ": inertial motion")));
-      script += fmt::format("{} with lines lw 1 lc rgb '#1f77b4' title 'end-effector path', ", quote((work / "path.dat").string()));
+      for (std::size_t k = 0; k < figure.paths.size(); ++k)
+        script += fmt::format("{} with lines lw 1 lc rgb {} title {}, ", quote((work / path_file(k)).string()),
+                              quote(path_colour(k)), quote(path_title(figure, k)));
       script += fmt::format("{} with linespoints lw 2 pt 7 ps 0.6 lc rgb '#444444' title 'arm at intervals'", quote((work / "sticks.dat").string()));
       if (theta >= 0) script += fmt::format(", {} with lines lw 1 lc rgb '#d62728' title 'spacecraft'", quote((work / "base.dat").string()));
       script += "\nset size noratio\nunset output\n";

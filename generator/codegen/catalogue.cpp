@@ -79,6 +79,8 @@ int resolve(Dimension d, const RobotSizes& s) {
     case Dimension::base_linear: return s.base_linear;
     case Dimension::base_angular: return s.base_angular;
     case Dimension::motors: return s.motors;
+    case Dimension::end_effector_count: return s.end_effectors;
+    case Dimension::end_effector_rows: return 3 * s.end_effectors;
   }
   return 0;
 }

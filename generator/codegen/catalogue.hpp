@@ -13,7 +13,20 @@
 
 namespace recoverdyn::codegen {
 
-enum class Dimension { one, three, dof, reduced, dof_squared, link_count, full, base_linear, base_angular, motors };
+enum class Dimension {
+  one,
+  three,
+  dof,
+  reduced,
+  dof_squared,
+  link_count,
+  full,
+  base_linear,
+  base_angular,
+  motors,
+  end_effector_count,  // E, the named end effectors
+  end_effector_rows    // 3 E, their stacked Jacobians
+};
 
 struct CatalogueArgument {
   KernelArgument::Kind kind;
@@ -40,6 +53,7 @@ const CatalogueRow& catalogue_row(const std::string& name);
 // The sizes a robot gives the catalogue's dimensions.
 struct RobotSizes {
   int dof = 0, link_count = 0, base_linear = 0, base_angular = 0, motors = 0;
+  int end_effectors = 0;  // named end effectors (0: the description has none)
 };
 int resolve(Dimension d, const RobotSizes& sizes);
 

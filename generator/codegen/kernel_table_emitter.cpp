@@ -65,6 +65,32 @@ std::string parameter_block(const RobotDescription& robot) {
       names.size(), list, defaults, assign);
 }
 
+// The tree's parent array (only for a tree: the runtime reads nullptr as a serial chain) and the
+// named end effectors.
+std::string structure_block(const RobotDescription& robot) {
+  std::string s;
+  if (robot.is_tree()) {
+    std::string parents;
+    for (std::size_t k = 0; k < robot.links.size(); ++k) parents += fmt::format("{}{}", k ? ", " : "", robot.parent(k));
+    s += fmt::format("// Kinematic tree: the link each joint is mounted on (-1: the base).\n"
+                     "constexpr int link_parents[link_count] = {{{}}};\n\n",
+                     parents);
+  }
+  if (!robot.end_effectors.empty()) {
+    std::string names, links;
+    for (std::size_t e = 0; e < robot.end_effectors.size(); ++e) {
+      names += fmt::format("{}\"{}\"", e ? ", " : "", robot.end_effectors[e].name);
+      links += fmt::format("{}{}", e ? ", " : "", robot.end_effectors[e].link);
+    }
+    s += fmt::format("// Named end effectors (the rows of end_effectors) and the link each is on.\n"
+                     "constexpr int end_effector_count = {};\n"
+                     "const char* const end_effector_names[end_effector_count] = {{{}}};\n"
+                     "constexpr int end_effector_links[end_effector_count] = {{{}}};\n\n",
+                     robot.end_effectors.size(), names, links);
+  }
+  return s;
+}
+
 }  // namespace
 
 RobotSizes robot_sizes(const RobotDescription& robot, const RobotKernels& k, int dof, int link_count) {
@@ -74,6 +100,7 @@ RobotSizes robot_sizes(const RobotDescription& robot, const RobotKernels& k, int
   s.base_angular = k.base_dim == 6 ? 3 : k.base_dim == 3 ? 1 : 0;
   s.base_linear = k.base_dim - s.base_angular;
   s.motors = k.flexible ? static_cast<int>(robot.links.size()) : 0;
+  s.end_effectors = static_cast<int>(robot.end_effectors.size());
   return s;
 }
 
@@ -87,6 +114,7 @@ std::string kernel_table_source(const RobotDescription& robot, const RobotKernel
                    "namespace {{\n\n",
                    ns);
   s += parameter_block(robot);
+  s += structure_block(robot);
   std::string fill, recovery;
   for (const auto& row : kernel_catalogue()) {
     if (!row.in_table || row.per_pair) continue;
@@ -120,6 +148,10 @@ std::string kernel_table_source(const RobotDescription& robot, const RobotKernel
        "    t.name = robot_name;\n    t.dof = dof;\n    t.coordinate_names = coordinate_names;\n";
   s += fmt::format("    t.planar = {};\n    t.base = runtime::BaseKind::{};\n    t.link_count = link_count;\n",
                    robot.geometry == Geometry::planar ? "true" : "false", base);
+  if (robot.is_tree()) s += "    t.link_parents = link_parents;\n";
+  if (!robot.end_effectors.empty())
+    s += "    t.end_effector_count = end_effector_count;\n    t.end_effector_names = end_effector_names;\n"
+         "    t.end_effector_links = end_effector_links;\n";
   if (k.free_floating) s += "    t.base_twist_dim = base_twist_dim;\n";
   if (k.flexible) s += fmt::format("    t.motor_count = {};\n", robot.links.size());
   if (!robot.symbol_order.empty())

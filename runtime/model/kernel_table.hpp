@@ -49,6 +49,16 @@ struct KernelTable {
   bool planar = false;
   BaseKind base = BaseKind::fixed;
   int link_count = 0;                       // bodies after the base
+  // Kinematic tree (Featherstone's parent array lambda): link_parents[k] is the link joint k is
+  // mounted on, -1 for the base; link_count entries, parents first. nullptr: a serial chain
+  // (lambda(k) = k - 1).
+  const int* link_parents = nullptr;
+  // The description's named end effectors (end_effectors: {name: {link, xyz}}) in file order: the
+  // rows of end_effectors and the row blocks of the stacked Jacobians. The first is also the
+  // single end_effector. 0 / nullptr for a description without them.
+  int end_effector_count = 0;
+  const char* const* end_effector_names = nullptr;
+  const int* end_effector_links = nullptr;  // the link each is on (index as in link_parents)
   // Free-floating: base twist components of full_mass_matrix (planar 3, spatial 6).
   int base_twist_dim = 0;
   // Flexible joints (paper 2): coordinates [base..., q, theta_m], equations of motion

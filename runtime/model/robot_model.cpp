@@ -35,6 +35,22 @@ RobotModel::RobotModel(const KernelTable& table) : table_(&table) {
     parameter_names_.emplace_back(table.parameter_names[k]);
     parameter_values_.push_back(table.parameter_defaults[k]);
   }
+  // Featherstone's parent array: parents first (lambda(k) < k), -1 the base.
+  for (int k = 0; k < table.link_count; ++k) {
+    link_parents_.push_back(table.link_parents ? table.link_parents[k] : k - 1);
+    need(link_parents_.back() >= -1 && link_parents_.back() < k, "link_parents with -1 <= link_parents[k] < k");
+  }
+  need(table.end_effector_count >= 0, "a non-negative end_effector_count");
+  if (table.end_effector_count > 0) {
+    need(table.end_effector_names && table.end_effector_links, "end_effector_names and end_effector_links");
+    need(table.end_effectors && table.end_effectors_jacobian, "end_effectors and end_effectors_jacobian (named end effectors)");
+    for (int e = 0; e < table.end_effector_count; ++e) {
+      end_effector_names_.emplace_back(table.end_effector_names[e]);
+      end_effector_links_.push_back(table.end_effector_links[e]);
+      need(end_effector_links_.back() >= 0 && end_effector_links_.back() < table.link_count,
+           "end_effector_links within 0 .. link_count - 1");
+    }
+  }
 }
 
 void RobotModel::set_parameter(const std::string& name, double value) {
@@ -155,6 +171,48 @@ Eigen::Vector3d RobotModel::end_effector(const Vector& q) const {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   table_->end_effector(q.data(), x.data(), parameter_data());
   return x;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> RobotModel::end_effectors(const Vector& q) const {
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> x(end_effector_count(), 3);
+  if (end_effector_count() > 0) table_->end_effectors(q.data(), x.data(), parameter_data());
+  return x;
+}
+
+Matrix RobotModel::end_effectors_jacobian(const Vector& q) const {
+  Matrix J(3 * end_effector_count(), dof());
+  if (end_effector_count() > 0) table_->end_effectors_jacobian(q.data(), J.data(), parameter_data());
+  return J;
+}
+
+Matrix RobotModel::end_effectors_generalized_jacobian(const Vector& q) const {
+  const int E = end_effector_count();
+  Matrix J = Matrix::Zero(3 * E, dof());
+  if (!free_floating() || E == 0) return J;
+  if (table_->end_effectors_generalized_jacobian) {
+    table_->end_effectors_generalized_jacobian(q.data(), J.data(), parameter_data());
+    return J;
+  }
+  // As generalized_jacobian's differences, for every point: w0 x (p_e + r) + d(p_e + r)/dq_k.
+  auto points = [&](const Vector& x) {
+    Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> p = end_effectors(x);
+    p.rowwise() += base_cm_from_system_cm(x).transpose();
+    return p;
+  };
+  const auto p = points(q);
+  for (int k = 0; k < dof(); ++k) {
+    const double h = 1e-6 * (1.0 + std::abs(q[k]));
+    Vector plus = q, minus = q, unit = Vector::Zero(dof());
+    plus[k] += h;
+    minus[k] -= h;
+    unit[k] = 1.0;
+    const Eigen::Vector3d w0 = base_velocity(q, unit).angular;
+    const Eigen::Vector3d omega = planar() ? Eigen::Vector3d(0, 0, w0[0]) : w0;
+    const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> dp = (points(plus) - points(minus)) / (2 * h);
+    for (int e = 0; e < E; ++e)
+      J.block<3, 1>(3 * e, k) = omega.cross(Eigen::Vector3d(p.row(e).transpose())) + dp.row(e).transpose();
+  }
+  return J;
 }
 
 Eigen::Vector3d RobotModel::base_cm_from_system_cm(const Vector& q) const {

@@ -77,6 +77,19 @@ class RobotModel {
   // Base-frame positions (fixed base: world) of the link-frame origins (link_count x 3).
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> link_origins(const Vector& q) const;
   Eigen::Vector3d end_effector(const Vector& q) const;
+  // Kinematic trees: the link each joint is mounted on (-1: the base), link_count entries; a
+  // serial chain (table without link_parents) gives k - 1.
+  const std::vector<int>& link_parents() const { return link_parents_; }
+  // The description's named end effectors (empty without), the link each is on, and their
+  // positions (E x 3, rows in end_effector_names order, frames as end_effector), stacked linear
+  // Jacobians (3 E x dof, base at rest) and, free-floating, stacked generalized Jacobians J*
+  // (3 E x dof; central differences as generalized_jacobian's where the table lacks the kernel).
+  const std::vector<std::string>& end_effector_names() const { return end_effector_names_; }
+  const std::vector<int>& end_effector_links() const { return end_effector_links_; }
+  int end_effector_count() const { return static_cast<int>(end_effector_names_.size()); }
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> end_effectors(const Vector& q) const;
+  Matrix end_effectors_jacobian(const Vector& q) const;
+  Matrix end_effectors_generalized_jacobian(const Vector& q) const;
   // Free-floating: base CM relative to the system CM, base frame.
   Eigen::Vector3d base_cm_from_system_cm(const Vector& q) const;
 
@@ -118,6 +131,9 @@ class RobotModel {
   std::vector<std::string> names_;
   std::vector<std::string> parameter_names_;
   std::vector<double> parameter_values_;
+  std::vector<int> link_parents_;
+  std::vector<std::string> end_effector_names_;
+  std::vector<int> end_effector_links_;
 };
 
 }  // namespace recoverdyn::runtime

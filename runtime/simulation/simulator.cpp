@@ -28,6 +28,13 @@ Eigen::Matrix3d planar_rotation(double theta) {
   return R;
 }
 
+// A tree or named end effectors: the CSV also says how the links hang together (for `plot`).
+bool has_structure_columns(const RobotModel& model) {
+  bool tree = false;
+  for (int k = 0; k < model.link_count(); ++k) tree = tree || model.link_parents()[k] != k - 1;
+  return tree || model.end_effector_count() > 0;
+}
+
 }  // namespace
 
 std::size_t SimulationResult::column(const std::string& name) const {
@@ -102,6 +109,14 @@ std::vector<std::string> Simulator::column_names() const {
   point("base");
   for (int k = 1; k <= model_.link_count(); ++k) point("joint" + std::to_string(k));
   point("ee");
+  // Named end effectors, then the tree's structure for plotting (constant columns, 1-based like
+  // joint<k>: joint<k>_parent is the joint whose link joint k is mounted on, 0 the base;
+  // <ee>_link the joint of the link the end effector is on).
+  for (const auto& e : model_.end_effector_names()) point(e);
+  if (has_structure_columns(model_)) {
+    for (int k = 1; k <= model_.link_count(); ++k) c.push_back("joint" + std::to_string(k) + "_parent");
+    for (const auto& e : model_.end_effector_names()) c.push_back(e + "_link");
+  }
   c.emplace_back("kinetic_energy");
   c.emplace_back("power_balance");
   c.emplace_back("energy_balance");
@@ -223,6 +238,14 @@ std::vector<double> Simulator::sample(const OdeState& x, double t, double energy
   auto origins = model_.link_origins(q);
   for (int k = 0; k < model_.link_count(); ++k) put(origins.row(k).transpose());
   put(model_.end_effector(q));
+  if (model_.end_effector_count() > 0) {
+    const auto points = model_.end_effectors(q);
+    for (int e = 0; e < model_.end_effector_count(); ++e) put(points.row(e).transpose());
+  }
+  if (has_structure_columns(model_)) {
+    for (int parent : model_.link_parents()) row.push_back(parent + 1);
+    for (int link : model_.end_effector_links()) row.push_back(link + 1);
+  }
 
   const double T = model_.kinetic_energy(q, qd);
   const double V = model_.potential_energy(q);

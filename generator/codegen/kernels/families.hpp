@@ -16,8 +16,13 @@ void build_inverse_and_forward_dynamics(KernelContext& c, Formulation& formulati
 // full inertia, base velocity, generalized Jacobian, base CM.
 void build_free_floating_dynamics(KernelContext& c, Formulation& formulation);
 // kinematics.cpp: end_effector, end_effector_jacobian, link_origins; base_cm_from_system_cm.
+// With named end effectors also end_effectors and end_effectors_jacobian.
 void build_kinematic_kernels(KernelContext& c);
 KernelSpec base_cm_kernel(const KernelContext& c);
+// Entry (row, coordinate) of a 3 x (joints + motors) Jacobian of the kinematic model at the
+// robot's coordinates (zero for base coordinates), and the named end effectors' names.
+GiNaC::ex jacobian_entry(const KernelContext& c, const GiNaC::matrix& J, int row, int coordinate);
+std::string end_effector_list(const KinematicModel& kin);
 // failure_recovery.cpp: paper 1 eqs. (9)-(12) and (23) for every coupled pair.
 void build_failure_recovery(KernelContext& c);
 // recursive_formulation.cpp: --kernels dynamics (mass_matrix and bias by the recursions only).

@@ -1,7 +1,8 @@
 // A free-floating base eliminated by momentum conservation (zero momentum, paper 1 eqs. A2-A4):
 // the full inertia (base twist first), H* and C* qd through the formulation, and from the
 // emitted full inertia the Coriolis matrix and Christoffel symbols of H*, kinetic energy,
-// momentum, the base twist, the generalized Jacobian and the base CM.
+// momentum, the base twist, the generalized Jacobian (also stacked for the named end effectors)
+// and the base CM.
 #include "generator/codegen/kernels/families.hpp"
 #include "generator/codegen/kernels/kernel_bodies.hpp"
 #include "generator/codegen/numeric_blocks.hpp"
@@ -70,10 +71,8 @@ void base_velocity(KernelContext& c) {
 }
 
 // v_ee = v0 + w0 x r_ee + J qd = J qd + B nu_b, B = [1, -[r_ee]x] (planar: rows of z w0 x r).
-void generalized_jacobian(KernelContext& c) {
-  const int n = c.n, nb = c.result.base_dim;
-  const matrix& J = c.d.kinematics.end_effector_jacobian;
-  const matrix& r = c.d.end_effector;
+matrix base_twist_map(const KernelContext& c, const matrix& r) {
+  const int nb = c.result.base_dim;
   matrix B(3, nb);
   if (c.d.kinematics.geometry == Geometry::planar) {
     B(0, 0) = 1;
@@ -89,6 +88,13 @@ void generalized_jacobian(KernelContext& c) {
     B(2, 3) = r(1, 0);
     B(2, 4) = -r(0, 0);
   }
+  return B;
+}
+
+void generalized_jacobian(KernelContext& c) {
+  const int n = c.n, nb = c.result.base_dim;
+  const matrix& J = c.d.kinematics.end_effector_jacobian;
+  const matrix B = base_twist_map(c, c.d.end_effector);
   std::vector<ProgramOutput> outs;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < n; ++j) outs.push_back({J(i, j), {fmt::format("J[{}]", i * n + j)}, 0});
@@ -108,6 +114,40 @@ void generalized_jacobian(KernelContext& c) {
            "      for (int r = 0; r < base_dim; ++r) t -= B[i * base_dim + r] * X[r * dof + j];\n"
            "      J[i * dof + j] = t;\n    }\n";
   k.count += c.find("full_mass_matrix").count + eliminate_base_count(nb, n) + matrix_vector_count(3 * n, nb);
+  c.result.kernels.push_back(k);
+}
+
+// The same for every named end effector, stacked (row block e: J*_e = J_e + B_e X).
+void end_effectors_generalized_jacobian(KernelContext& c) {
+  const int n = c.n, nb = c.result.base_dim;
+  const auto& points = c.d.kinematics.end_effectors;
+  const int rows = 3 * static_cast<int>(points.size());
+  std::vector<ProgramOutput> outs;
+  for (std::size_t e = 0; e < points.size(); ++e)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < n; ++j)
+        outs.push_back({jacobian_entry(c, points[e].jacobian, i, j), {fmt::format("J[{}]", (3 * static_cast<int>(e) + i) * n + j)}, 0});
+  for (std::size_t e = 0; e < points.size(); ++e) {
+    const matrix B = base_twist_map(c, points[e].position);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < nb; ++j)
+        outs.push_back({B(i, j), {fmt::format("B[{}]", (3 * static_cast<int>(e) + i) * nb + j)}, 0});
+  }
+  StraightLineProgram program(c.inputs(false), outs);
+  KernelSpec k = c.spec("end_effectors_generalized_jacobian",
+                        "Generalized Jacobians of the named end effectors (" + end_effector_list(c.d.kinematics) +
+                            "), stacked (3 E x dof, rows 3e..3e+2): J*_e = J_e + [1, -[r_e]x] (-H_bb^-1 H_bq), "
+                            "inertial velocities in base-frame components at zero momentum.");
+  k.count = program.count();
+  const std::string pre = c.trig_preamble({&program}, k.count);
+  k.body = fmt::format("  double B[{} * base_dim];\n", rows) +
+           "  double Hf[full_dim * full_dim];\n  double X[base_dim * dof];\n  double H[dof * dof];\n" + pre +
+           program.emit(0) + "  full_mass_matrix(q, Hf, p);\n  eliminate_base(Hf, X, H);\n" +
+           fmt::format("  for (int i = 0; i < {}; ++i)\n", rows) +
+           "    for (int j = 0; j < dof; ++j) {\n      double t = J[i * dof + j];\n"
+           "      for (int r = 0; r < base_dim; ++r) t -= B[i * base_dim + r] * X[r * dof + j];\n"
+           "      J[i * dof + j] = t;\n    }\n";
+  k.count += c.find("full_mass_matrix").count + eliminate_base_count(nb, n) + matrix_vector_count(rows * n, nb);
   c.result.kernels.push_back(k);
 }
 
@@ -133,6 +173,7 @@ void build_free_floating_dynamics(KernelContext& c, Formulation& formulation) {
   energy_and_momentum(c);
   base_velocity(c);
   generalized_jacobian(c);
+  if (!c.d.kinematics.end_effectors.empty()) end_effectors_generalized_jacobian(c);
   c.result.kernels.push_back(base_cm_kernel(c));
 }
 

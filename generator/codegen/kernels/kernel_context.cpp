@@ -44,6 +44,7 @@ KernelContext::KernelContext(const SymbolicDynamics& dynamics, const GenerateOpt
     sizes.base_angular = planar ? 1 : 3;
   }
   if (d.motor_input) sizes.motors = static_cast<int>(d.motor_input->cols());
+  sizes.end_effectors = static_cast<int>(d.kinematics.end_effectors.size());
 }
 
 KernelSpec KernelContext::spec(const std::string& name, const std::string& doc) const {
