@@ -131,6 +131,32 @@ md "the recovery law (12) through the elbow) is simulated below: [ur5_failure](#
 md ""
 html "<p>The failure scenario <code>robots/scenarios/ur5_failure.yaml</code> is simulated below.</p>"
 
+# ------------------------------------------------------------------ kinematic trees
+# Two arms on one free-floating spacecraft: the analysis across branches (which joints of the
+# other arm couple with a failed joint through the base, and for which design values that
+# coupling would vanish), and the cross-arm recovery scenario simulated below.
+md "## Two arms on one spacecraft: recovery through the other arm"
+md ""
+html "<h2>Two arms on one spacecraft: recovery through the other arm</h2><ul>"
+for name in dual_arm_free_floating dual_arm_spatial_free_floating; do
+  robot="$repo/robots/$name.yaml"
+  [ -f "$robot" ] || continue
+  echo "main_job: analyze $name" >&2
+  if "$bin" analyze "$robot" --markdown > "$out/analysis/$name.md" 2> "$out/analysis/$name.log" &&
+     "$bin" analyze "$robot" --json > "$out/analysis/$name.json" 2>> "$out/analysis/$name.log"; then
+    md "- **$name**: [report](analysis/$name.md) · [JSON](analysis/$name.json) (keys \`branches\`, \`cross_branch\`)"
+    html "<li><b>$name</b>: <a href=\"analysis/$name.md\">report</a> · <a href=\"analysis/$name.json\">JSON</a></li>"
+  else
+    md "- **$name**: analysis failed, see [log](analysis/$name.log)"
+    html "<li><b>$name</b>: analysis failed, see <a href=\"analysis/$name.log\">log</a></li>"
+  fi
+done
+md ""
+md "The scenario \`robots/scenarios/dual_arm_cross_recovery.yaml\` (arm A's shoulder failed, driven by the"
+md "recovery law (12) through arm B's shoulder) is simulated below: [dual_arm_cross_recovery](#dual_arm_cross_recovery)."
+md ""
+html "</ul><p>The scenario <code>robots/scenarios/dual_arm_cross_recovery.yaml</code> is simulated below.</p>"
+
 # ------------------------------------------------------------------ simulations
 md "## Simulations"
 md ""

@@ -191,6 +191,7 @@ AnalysisReport analyze_failures(const RobotDescription& robot,
   }
   for (const auto& name : robot.symbol_order) report.parameter_values.emplace_back(name, to_text(robot.symbol_defaults.at(name)));
   report.notes = model.notes;
+  report.branches = branch_structure(model);
   if (robot.flexible())
     report.notes.push_back("flexible joints (paper 2): the verdicts use the inertia matrix only (paper 1); the coupling "
                            "of motor and link through the drive springs K (paper 2 eq. 16a) is not taken into account");
@@ -214,7 +215,16 @@ AnalysisReport analyze_failures(const RobotDescription& robot,
     progress.step("failure " + std::to_string(k + 1) + "/" + std::to_string(sets.size()) + " (" + joined(fnames) +
                   "): coupling, output controllability, ignorability, sacrifice");
     report.failures.push_back(analyze_failure(model, tester, sampler, sets[k], report.survey, couplings));
+    FailureAnalysis& f = report.failures.back();
+    for (int fi : f.failed) {
+      auto cross = cross_branch_couplings(model, tester, report.branches, fi, f.couplings);
+      f.cross_branch.insert(f.cross_branch.end(), cross.begin(), cross.end());
+    }
   }
+  std::vector<CrossBranchCoupling> all_cross;
+  for (const auto& f : report.failures) all_cross.insert(all_cross.end(), f.cross_branch.begin(), f.cross_branch.end());
+  confirm_branch_decoupling(report.branches, all_cross);
+  trace("branches", clock);
   progress.finish();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

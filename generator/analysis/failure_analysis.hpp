@@ -7,6 +7,7 @@
 
 #include "generator/analysis/analysis_error.hpp"
 #include "generator/analysis/analysis_model.hpp"
+#include "generator/analysis/branches.hpp"
 #include "generator/analysis/coupling.hpp"
 #include "generator/analysis/ignorability.hpp"
 #include "generator/analysis/output_controllability.hpp"
@@ -30,6 +31,7 @@ struct FailureAnalysis {
   std::vector<std::string> equations;
   std::string coupling_method, ignorability_method;
   Recommendation recommendation;
+  std::vector<CrossBranchCoupling> cross_branch;  // trees: the failed joints against every other branch
   std::vector<std::string> notes;
 };
 
@@ -41,6 +43,7 @@ struct AnalysisReport {
   std::vector<IgnorabilityResult> survey;      // every coordinate: ignorable at all?
   std::vector<FailureAnalysis> failures;
   std::vector<std::string> notes;
+  BranchStructure branches;                   // the tree's branches (one for a serial chain)
   AnalysisModel model;
   double seconds = 0;
 

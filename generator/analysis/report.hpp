@@ -10,10 +10,13 @@
 //   "ignorable_coordinates": [str],                   // dH/dq = 0 identically at the values
 //   "ignorability_survey": [{"coordinate", "ignorable": bool, "method"}],
 //   "notes": [str],
+//   "branches": [{"name", "root_link", "coordinates": [str]}],   // trees: one per base child
+//   "coordinate_branches": [str | null],              // per coordinate (null: base coordinate)
+//   "branch_notes": [str],                            // decoupled (fixed base) or coupled through the base
 //   "failures": [{
 //     "failed": [str], "working": [str], "passive": [str],
 //     "coupled_with": [str],                          // working j with h_ij not identically 0
-//     "coupling": [{"failed", "working", "coupled": bool, "method", "h": str,
+//     "coupling": [{"failed", "working", "coupled": bool, "branch", "method", "h": str,
 //                   "vanishes": {"kind": "never"|"everywhere"|"angles"|"equation"|"not_computed",
 //                                "coordinate", "angles_deg": [num], "exact": str, "symbolic": str,
 //                                "equation": str},
@@ -33,7 +36,11 @@
 //                                                         // "exact torus evaluation, k points"
 //     "equations": [str],                             // paper 1 equation numbers
 //     "sacrifice": str | null, "sacrifice_reason": str,
-//     "sacrifice_ranking": [{"joints": [str], "sampled_min_abs": num, "sampled_mean_abs": num}],
+//     "sacrifice_ranking": [{"joints": [str], "sampled_min_abs": num, "sampled_mean_abs": num,
+//                            "branches": [str]}],
+//     "cross_branch": [{"failed", "branch", "coupled_with": [str], "not_coupled": [str],
+//                       "vanishing_conditions": [str], "vanishing_status", "vanishing_method",
+//                       "vanishing_per_symbol": {symbol: str}}],   // one symbol free: "never" or values
 //     "notes": [str]
 //   }],
 //   "seconds": num

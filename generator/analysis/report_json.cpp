@@ -39,6 +39,17 @@ std::string render_json(const AnalysisReport& r) {
     j["ignorability_survey"].push_back({{"coordinate", r.name(s.coordinate)}, {"ignorable", s.ignorable}, {"method", s.method}});
   }
   j["notes"] = r.notes;
+  // Trees: each coordinate's branch (the base child it descends from; null for base coordinates).
+  j["branches"] = nlohmann::json::array();
+  for (const auto& b : r.branches.branches)
+    j["branches"].push_back({{"name", b.name}, {"root_link", b.root_link}, {"coordinates", names(r, b.coordinates)}});
+  j["coordinate_branches"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.coordinates.size(); ++k) {
+    const std::string b = r.branches.branch_name(static_cast<int>(k));
+    if (b.empty()) j["coordinate_branches"].push_back(nullptr);
+    else j["coordinate_branches"].push_back(b);
+  }
+  j["branch_notes"] = r.branches.notes;
   j["failures"] = nlohmann::json::array();
   for (const auto& f : r.failures) {
     nlohmann::json o;
@@ -53,6 +64,7 @@ std::string render_json(const AnalysisReport& r) {
       cj["failed"] = r.name(c.failed);
       cj["working"] = r.name(c.working);
       cj["coupled"] = c.coupled;
+      cj["branch"] = r.branches.branch_name(c.working);
       cj["method"] = c.method;
       cj["h"] = c.expression;
       cj["vanishes"] = {{"kind", kind_name(c.vanishes.kind)}, {"coordinate", c.vanishes.coordinate},
@@ -99,9 +111,23 @@ std::string render_json(const AnalysisReport& r) {
     o["sacrifice_reason"] = f.recommendation.reason;
     o["sacrifice_ranking"] = nlohmann::json::array();
     for (const auto& c : f.recommendation.ranking)
-      if (c.coupled)
+      if (c.coupled) {
+        nlohmann::json branches = nlohmann::json::array();
+        for (int k : c.joints) branches.push_back(r.branches.branch_name(k));
         o["sacrifice_ranking"].push_back({{"joints", names(r, c.joints)}, {"sampled_min_abs", c.sampled_min_abs},
-                                          {"sampled_mean_abs", c.sampled_mean_abs}});
+                                          {"sampled_mean_abs", c.sampled_mean_abs}, {"branches", branches}});
+      }
+    o["cross_branch"] = nlohmann::json::array();
+    for (const auto& x : f.cross_branch) {
+      nlohmann::json xj = {{"failed", r.name(x.failed)}, {"branch", r.branches.branches[x.branch].name},
+                           {"coupled_with", names(r, x.coupled)}, {"not_coupled", names(r, x.decoupled)},
+                           {"vanishing_status", x.conditions.status_text}, {"vanishing_method", x.conditions_method}};
+      xj["vanishing_conditions"] = nlohmann::json::array();
+      for (const auto& s : x.conditions.solutions) xj["vanishing_conditions"].push_back(s.text());
+      xj["vanishing_per_symbol"] = nlohmann::json::object();
+      for (const auto& [sym, verdict] : x.per_symbol) xj["vanishing_per_symbol"][sym] = verdict;
+      o["cross_branch"].push_back(xj);
+    }
     o["notes"] = f.notes;
     j["failures"].push_back(o);
   }

@@ -1,4 +1,5 @@
 #include "generator/analysis/report.hpp"
+#include "generator/analysis/report_branches.hpp"
 
 #include <fmt/format.h>
 
@@ -57,6 +58,7 @@ std::string render_markdown(const AnalysisReport& r) {
     if (s.ignorable) ign += (ign.empty() ? "" : ", ") + ("$" + tex_coordinate(r.name(s.coordinate)) + "$");
   out += "\nIgnorable coordinates ($\\partial H/\\partial q = 0$): " + (ign.empty() ? std::string("none") : ign) + ".\n";
   for (const auto& n : r.notes) out += "\n> " + n + "\n";
+  out += branches_markdown(r);
   for (const auto& f : r.failures) {
     out += "\n## " + names(r, f.failed) + " failed: `" + to_string(f.verdict) + "`\n\n";
     out += "**Coupling** (paper 1 eqs. 6-7)\n\n";
@@ -85,6 +87,7 @@ std::string render_markdown(const AnalysisReport& r) {
         conditions(out, c.decoupling_conditions);
       }
     }
+    out += cross_branch_markdown(r, f);
     const auto& oc = f.controllability;
     out += fmt::format("\n**Output controllability** (eqs. 2-6): generic rank of $F$ is {} of {} ({}; {}).\n",
                        oc.rank_generic, oc.rank_full, oc.matrix, oc.method);

@@ -1,4 +1,5 @@
 #include "generator/analysis/report.hpp"
+#include "generator/analysis/report_branches.hpp"
 
 #include <fmt/format.h>
 
@@ -46,6 +47,7 @@ std::string render_text(const AnalysisReport& r) {
     if (s.ignorable) ign += (ign.empty() ? "" : ", ") + r.name(s.coordinate);
   out += "\nignorable coordinates (H does not depend on them): " + (ign.empty() ? std::string("none") : ign) + "\n";
   for (const auto& n : r.notes) out += "note: " + n + "\n";
+  out += branches_text(r);
 
   out += "\nDetails\n";
   for (const auto& f : r.failures) {
@@ -54,7 +56,8 @@ std::string render_text(const AnalysisReport& r) {
     if (f.couplings.empty()) out += "    no working coordinate\n";
     for (const auto& c : f.couplings) {
       std::string h = "h_" + r.name(c.failed) + r.name(c.working);
-      out += fmt::format("    {} {} [{}]\n", h, c.coupled ? "coupled" : "not coupled (identically 0)", c.method);
+      out += fmt::format("    {}{} {} [{}]\n", h, branch_suffix(r, c.working), c.coupled ? "coupled" : "not coupled (identically 0)",
+                         c.method);
       if (c.coupled) {
         if (!c.expression.empty()) out += fmt::format("      {} = {}\n", h, c.expression);
         out += "      vanishes: " + c.vanishes.summary() + "\n";
@@ -66,6 +69,7 @@ std::string render_text(const AnalysisReport& r) {
         out += "      " + h + " = 0 identically exactly when: " + conditions_line(c.decoupling_conditions) + "\n";
       }
     }
+    out += cross_branch_text(r, f);
     const auto& oc = f.controllability;
     out += fmt::format("  output controllability (eqs. 2-6): rank F = {} of {} generically [{}; {}]\n", oc.rank_generic,
                        oc.rank_full, oc.matrix, oc.method);
@@ -92,9 +96,12 @@ std::string render_text(const AnalysisReport& r) {
     for (const auto& e : f.equations) out += "\n      " + e;
     out += "\n";
     if (!f.recommendation.sacrifice.empty())
-      out += "  sacrifice " + names(r, f.recommendation.sacrifice) + ": " + f.recommendation.reason + "\n";
+      out += "  sacrifice " + names(r, f.recommendation.sacrifice) +
+             (f.recommendation.sacrifice.size() == 1 ? branch_suffix(r, f.recommendation.sacrifice.front()) : "") + ": " +
+             f.recommendation.reason + "\n";
     else
       out += "  sacrifice: none - " + f.recommendation.reason + "\n";
+    out += sacrifice_by_branch(r, f);
     for (const auto& n : f.notes) out += "  note: " + n + "\n";
   }
   out += fmt::format("\nanalysis time {:.2f} s\n", r.seconds);
