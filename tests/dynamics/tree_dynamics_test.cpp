@@ -7,7 +7,8 @@
 //   * the Lagrangian model (derive_dynamics: H from the body Jacobians, evaluated on its tape).
 // To 1e-10: H, C(q, qd) qd, g(q) (fixed base), every named end effector; free-floating: the base
 // twist of the momentum reduction, with which the total momentum of base + every branch vanishes
-// (paper 1 eqs. A2-A4 hold for the whole tree).
+// (paper 1 eqs. A2-A4 hold for the whole tree). The same trees on a floating (thruster-actuated)
+// base: the Lagrangian model's full H and bias.
 #include "tests/dynamics/tree_robots.hpp"
 #include "tests/support/reference_dynamics.hpp"
 
@@ -157,14 +158,52 @@ void check_tree(const std::string& yaml) {
   }
 }
 
+// A floating base (thrusters: the base coordinates kept): the Lagrangian model's full H and
+// bias, base rows first (planar world-frame x0, y0, theta0; spatial the base-frame twist).
+void check_floating_tree(const std::string& free_floating_yaml) {
+  std::string yaml = free_floating_yaml;
+  yaml.replace(yaml.find("mode: free-floating"), 19, "mode: floating");
+  const RobotDescription robot = parse_robot_description(yaml);
+  REQUIRE(robot.base.mode == BaseMode::floating);
+  const reference::ReferenceModel ref(reference::numeric_robot(robot));
+  const SymbolicDynamics d = derive_dynamics(robot, DerivationOptions{false});
+  const DynamicsEvaluator symbolic(d);
+  const std::size_t n_pos = ref.position_dim(), n_vel = ref.velocity_dim(), n = robot.links.size();
+  REQUIRE(d.dof() == n_vel);
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-1.5, 1.5), offset(-1, 1);
+  Errors e;
+  for (int sample = 0; sample < kStates; ++sample) {
+    VectorXd joints_q, joints_qd;
+    random_state(rng, robot, joints_q, joints_qd);
+    // The model takes one q per row of H (quasi-velocity rows: unused); the reference its own.
+    VectorXd q_ref(static_cast<Eigen::Index>(n_pos)), qd(static_cast<Eigen::Index>(n_vel));
+    for (Eigen::Index i = 0; i < qd.size(); ++i) qd[i] = rate(rng);
+    qd.tail(static_cast<Eigen::Index>(n)) = joints_qd;
+    q_ref.tail(static_cast<Eigen::Index>(n)) = joints_q;
+    if (n_pos > n) q_ref.head<3>() << offset(rng), offset(rng), angle(rng);  // planar x0, y0, theta0
+    std::vector<double> q_model(n_vel, 0.0);
+    for (std::size_t i = 0; i < n_pos; ++i) q_model[n_vel - n_pos + i] = q_ref[static_cast<Eigen::Index>(i)];
+    INFO("state " << sample << ": q = " << q_ref.transpose() << ", qd = " << qd.transpose());
+    keep_max(e, compare(symbolic.evaluate(q_model, to_std(qd)), ref, q_ref, qd));
+  }
+  INFO(robot.name << " (floating), Lagrangian: max relative error H " << e.H << ", bias " << e.bias << ", end effector "
+                  << e.end_effector);
+  CHECK(e.H <= kRelative);
+  CHECK(e.bias <= kRelative);
+  CHECK(e.end_effector <= kRelative);
+}
+
 }  // namespace
 
 TEST_CASE("planar trees agree with the independent reference on both paths", "[tree][independent][recursive]") {
   SECTION("fixed base in gravity") { check_tree(testing::planar_tree_yaml(false)); }
   SECTION("free-floating") { check_tree(testing::planar_tree_yaml(true)); }
+  SECTION("floating (Lagrangian model)") { check_floating_tree(testing::planar_tree_yaml(true)); }
 }
 
 TEST_CASE("spatial trees agree with the independent reference on both paths", "[tree][independent][recursive]") {
   SECTION("fixed base in gravity") { check_tree(testing::spatial_tree_yaml(false)); }
   SECTION("free-floating") { check_tree(testing::spatial_tree_yaml(true)); }
+  SECTION("floating (Lagrangian model)") { check_floating_tree(testing::spatial_tree_yaml(true)); }
 }
