@@ -144,6 +144,15 @@ void check_tree(const std::string& yaml) {
     REQUIRE(num.end_effectors.size() == points.size());
     for (std::size_t k = 0; k < points.size(); ++k)
       by_lagrangian.end_effector = std::max(by_lagrangian.end_effector, (points[k] - num.end_effectors[k]).norm());
+    if (sample < 2) {
+      // The reference on its own: its Newton-Euler bias over the tree is the Christoffel bias
+      // of its own H (free-floating: of H*, the Routh reduction at zero momentum), by differences.
+      const bool free_floating = robot.base.mode == BaseMode::free_floating;
+      const VectorXd by_differences = reference::christoffel_bias_by_differences(
+          [&](const VectorXd& p) { return free_floating ? ref.reduced_inertia(p) : ref.evaluate(p, VectorXd::Zero(p.size())).H; },
+          q, qd);
+      CHECK(relative_error(by_differences, num.bias, num.H.norm() * qd.squaredNorm()) <= 1e-8);
+    }
   }
   for (const auto& [path, e] : {std::pair<const char*, Errors>{"recursions", by_recursion}, {"Lagrangian", by_lagrangian}}) {
     INFO(robot.name << " (" << to_string(robot.base.mode) << "), " << path << ": max relative error H " << e.H
