@@ -119,8 +119,25 @@ UrdfExport Writer::run(const std::string& urdf_file_name) {
       if (p.symbol) notes_.push_back("the mount's design symbols are exported at their values (the importer composes the mount into joint 1)");
     parent = mount_link;
   }
-  for (const LinkDescription& link : robot_.links) {
+  const std::string on_base = parent;  // the base link, or the robot's mount link
+  for (std::size_t k = 0; k < robot_.links.size(); ++k) {
+    const LinkDescription& link = robot_.links[k];
     const JointPlacement& p = link.placement;
+    // A tree: each joint on its parent link; a branch on the base with its own mount on a
+    // massless mount link of its own (the importer composes it into the joint's origin).
+    const int parent_index = robot_.parent(k);
+    if (parent_index >= 0) {
+      parent = robot_.links[static_cast<std::size_t>(parent_index)].name;
+    } else if (link.mount) {
+      parent = link.name + "_mount";
+      urdf += fmt::format("  <joint name=\"{}\" type=\"fixed\">\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n", parent,
+                          base_link, parent);
+      urdf += fmt::format("    <origin xyz=\"{}\" rpy=\"{}\"/>\n  </joint>\n  <link name=\"{}\"/>\n", triple(link.mount->xyz),
+                          triple(link.mount->rpy), parent);
+    } else {
+      parent = on_base;
+    }
+    const bool through_mount = parent_index < 0 && (mount || link.mount);
     // Revolute joints as "continuous" and prismatic ones with an empty <limit>: recoverdyn
     // models no joint limits, and urdfdom requires limits on "revolute" and "prismatic".
     bool revolute = link.joint_type == JointType::revolute;
@@ -137,8 +154,8 @@ UrdfExport Writer::run(const std::string& urdf_file_name) {
       if (link.coulomb_friction) bind(*link.coulomb_friction, link.name + ".friction.coulomb");
     }
     urdf += "  </joint>\n";
-    if (!(mount && parent == robot_.name + "_mount"))
-      for (int k = 0; k < 3; ++k) bind(p.xyz[k], fmt::format("{}.joint.xyz[{}]", link.name, k));
+    if (!through_mount)
+      for (int c = 0; c < 3; ++c) bind(p.xyz[c], fmt::format("{}.joint.xyz[{}]", link.name, c));
     for (const auto& r : p.rpy)
       if (r.symbol) notes_.push_back("joint " + link.joint_name + ": a symbolic angle is exported at its value");
     urdf += fmt::format("  <link name=\"{}\">\n", link.name);
@@ -158,9 +175,20 @@ UrdfExport Writer::run(const std::string& urdf_file_name) {
     if (!extra.empty()) joints_ += fmt::format("  {}: {{{}}}\n", link.joint_name, extra);
     parent = link.name;
   }
+  // Named end effectors: a massless tool link each, on a fixed joint of its link (the importer
+  // names a leaf's end effector after its one tool link); the first is the tip.
+  std::string end_effector_link;
+  for (const auto& e : robot_.end_effectors) {
+    urdf += fmt::format("  <joint name=\"{}_joint\" type=\"fixed\">\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n", e.name,
+                        robot_.links[static_cast<std::size_t>(e.link)].name, e.name);
+    urdf += fmt::format("    <origin xyz=\"{}\" rpy=\"0 0 0\"/>\n  </joint>\n  <link name=\"{}\"/>\n", triple(e.xyz), e.name);
+    for (const auto& c : e.xyz)
+      if (c.symbol) notes_.push_back("end effector " + e.name + ": design symbols are exported at their values");
+    if (end_effector_link.empty()) end_effector_link = e.name;
+  }
   bool tip = false;
   for (const auto& t : robot_.tip) tip = tip || !t.expr.is_zero();
-  if (tip) {
+  if (tip && robot_.end_effectors.empty()) {
     std::string tool = robot_.name + "_tool";
     urdf += fmt::format("  <joint name=\"{}_joint\" type=\"fixed\">\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n", tool,
                         parent, tool);
@@ -171,6 +199,7 @@ UrdfExport Writer::run(const std::string& urdf_file_name) {
 
   // The overlay, when the URDF alone does not give the same description.
   std::string overlay;
+  if (!end_effector_link.empty()) overlay += "end_effector_link: " + end_effector_link + "\n";
   if (robot_.base.mode != BaseMode::fixed || !robot_.base.actuated.empty()) {
     overlay += fmt::format("base:\n  mode: {}\n", to_string(robot_.base.mode));
     if (!robot_.base.actuated.empty()) {

@@ -6,6 +6,10 @@
 // mount is not the identity, one revolute/prismatic joint per link (placement xyz/rpy, axis), the
 // link inertial at its CM (rpy 0, the inertia about the CM in link axes), friction as joint
 // dynamics, and a massless `<robot>_tool` link on a fixed joint at the end-effector point.
+// A tree: each joint on its parent link, a branch's own mount as a massless `<link>_mount` link on
+// the base, every named end effector a massless link of its name on its link (the first named by
+// the overlay's end_effector_link, so it stays the tip; the importer gives a leaf without one an
+// end effector of its own, and drops the others' on links that carry joints).
 // Numbers are the parameters' default values, written as exact decimals where they have one
 // (multiples of pi as doubles: the importer snaps them back). The overlay carries the base mode,
 // gravity, design symbols (bound to the URDF numbers they replace), motors, drive data and

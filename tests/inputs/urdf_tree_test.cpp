@@ -6,12 +6,16 @@
 // branches never share a joint, so H between branches is exactly zero and each arm's block is
 // the H of that arm imported alone as a serial chain (validated against MuJoCo and DART by
 // tests/peers); a prismatic finger on a hand has H_ff = its mass; the recursions over the parent
-// array agree with the Lagrangian H built from the body Jacobians.
+// array agree with the Lagrangian H built from the body Jacobians. A tree exported as URDF (a YAML
+// tree with branch mounts and fingers, the Panda's) imports back to the same dynamics.
 #include "generator/description/description_error.hpp"
 #include "generator/description/description_reader.hpp"
+#include "generator/description/overlay.hpp"
 #include "generator/description/urdf_reader.hpp"
+#include "generator/description/urdf_writer.hpp"
 #include "generator/dynamics/numeric_evaluation.hpp"
 #include "generator/dynamics/recursive_evaluation.hpp"
+#include "tests/dynamics/tree_robots.hpp"
 #include "tests/inputs/inputs_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -20,6 +24,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sys/wait.h>
 
 using namespace recoverdyn;
@@ -275,5 +280,75 @@ TEST_CASE("URDF: a revolute mimic joint held fixed is turned by its offset, exac
     CHECK(m.mass.value == f.mass.value);
     for (int k = 0; k < 3; ++k) CHECK((m.com[k].value - f.com[k].value).is_zero());
     for (int k = 0; k < 6; ++k) CHECK((m.inertia[k].value - f.inertia[k].value).is_zero());
+  }
+}
+
+namespace {
+
+// `export --urdf` then `import --overlay` of the pair, in memory.
+RobotDescription exported_and_imported(const RobotDescription& robot) {
+  UrdfExport exported = export_urdf(robot, "tree.urdf");
+  REQUIRE(exported.overlay.has_value());
+  Overlay overlay = parse_overlay_for(*exported.overlay, "tree.overlay.yaml", "tree.urdf");
+  UrdfImport imported = import_with_overlay(overlay, exported.urdf);
+  return parse_robot_description_node(imported.description, "tree.overlay.yaml");
+}
+
+// H, C qd + g and the tip of two descriptions of one robot whose coordinates may be listed in
+// another order (matched by joint name), at random states.
+void check_same_dynamics(const RobotDescription& a, const RobotDescription& b, unsigned seed) {
+  REQUIRE(a.joint_count() == b.joint_count());
+  std::map<std::string, std::size_t> in_b;
+  for (std::size_t k = 0; k < b.links.size(); ++k) in_b[b.links[k].joint_name] = k;
+  std::vector<std::size_t> to_b;
+  for (const auto& link : a.links) {
+    REQUIRE(in_b.count(link.joint_name));
+    to_b.push_back(in_b[link.joint_name]);
+  }
+  RecursiveEvaluator ea(a), eb(b);
+  std::mt19937 rng(seed);
+  const std::size_t n = a.joint_count();
+  for (int state = 0; state < 3; ++state) {
+    std::vector<double> q = uniform(rng, n, 2.5), qd = uniform(rng, n, 1.0), qb(n), qdb(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      qb[to_b[k]] = q[k];
+      qdb[to_b[k]] = qd[k];
+    }
+    NumericDynamics ra = ea.evaluate(q, qd), rb = eb.evaluate(qb, qdb);
+    const double scale = largest(ra.H);
+    double dH = 0, db = 0, bias_scale = 0, dtip = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) dH = std::max(dH, std::abs(ra.H[i][j] - rb.H[to_b[i]][to_b[j]]));
+      const double ba = ra.bias[i] + (ra.gravity ? (*ra.gravity)[i] : 0), bb = rb.bias[to_b[i]] + (rb.gravity ? (*rb.gravity)[to_b[i]] : 0);
+      db = std::max(db, std::abs(ba - bb));
+      bias_scale = std::max(bias_scale, std::abs(ba));
+    }
+    for (std::size_t c = 0; c < 3; ++c) dtip = std::max(dtip, std::abs(ra.end_effector[c] - rb.end_effector[c]));
+    CHECK(dH <= 1e-12 * scale);
+    CHECK(db <= 1e-12 * bias_scale);
+    CHECK(dtip <= 1e-12);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("URDF: a tree exported as URDF imports back to the same dynamics", "[inputs][urdf][tree]") {
+  SECTION("a YAML tree: branches on their own mounts, fingers on a middle link") {
+    RobotDescription yaml = parse_robot_description(testing::spatial_tree_yaml(false), "spatial_tree.yaml");
+    RobotDescription back = exported_and_imported(yaml);
+    // Depth first in document order: arm A with the fingers on a2, then arm B.
+    std::vector<std::string> joints;
+    for (const auto& link : back.links) joints.push_back(link.joint_name);
+    CHECK(joints == std::vector<std::string>{"qa1", "qa2", "qa3", "qg1", "qg2", "qb1", "qb2", "qb3"});
+    CHECK(parents(back) == std::vector<int>{-1, 0, 1, 1, 1, -1, 5, 6});
+    CHECK(end_effector_names(back) == std::vector<std::string>{"arm_a@a3", "finger@g1", "g2_ee@g2", "arm_b@b3"});
+    check_same_dynamics(yaml, back, 1521);
+  }
+  SECTION("the Panda with both fingers and the TCP") {
+    RobotDescription panda_tree = import_file(panda, MimicJoints::independent, {}, std::string("panda_hand_tcp")).model;
+    RobotDescription back = exported_and_imported(panda_tree);
+    CHECK(parents(back) == parents(panda_tree));
+    CHECK(end_effector_names(back) == end_effector_names(panda_tree));
+    check_same_dynamics(panda_tree, back, 1522);
   }
 }
