@@ -9,11 +9,13 @@
 #include "generator/symbolic/trig_canonical.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <array>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 namespace recoverdyn::cli {
 
@@ -75,6 +77,40 @@ class Presenter {
   bool latex_;
 };
 
+// The tree's structure for the report: each joint's parent and branch, and the entries of H
+// that vanish because neither joint supports the other (Featherstone's CRBA sparsity). A base
+// whose motion is eliminated (free-floating, attitude-controlled) couples every branch, so
+// then no entry is structurally zero.
+struct TreeStructure {
+  std::vector<std::string> parent;   // per link: parent joint name or "base"
+  std::vector<std::pair<std::string, std::vector<std::string>>> branches;  // first link, joints
+  std::vector<std::pair<unsigned, unsigned>> zeros;  // (i, k), i < k, rows of H
+  bool coupled_by_base = false;
+};
+
+TreeStructure tree_structure(const RobotDescription& robot, const SymbolicDynamics& d) {
+  TreeStructure t;
+  const KinematicModel& kin = d.kinematics;
+  const std::size_t links = kin.joints.size();
+  for (std::size_t k = 0; k < links; ++k) {
+    t.parent.push_back(kin.parents[k] < 0 ? "base" : kin.joints[static_cast<std::size_t>(kin.parents[k])].name);
+    if (kin.parents[k] < 0) t.branches.push_back({robot.links[k].name, {}});
+    for (auto& [name, joints] : t.branches)
+      if (name == robot.links[kin.branch_root(k)].name) joints.push_back(kin.joints[k].name);
+  }
+  t.coupled_by_base = d.free_floating.has_value() || d.attitude_controlled.has_value();
+  const std::vector<int> lambda = inertia_tree(d);
+  auto ancestor = [&](int a, int b) {  // is row a on row b's path to the root?
+    for (int r = b; r >= 0; r = lambda[static_cast<std::size_t>(r)])
+      if (r == a) return true;
+    return false;
+  };
+  for (unsigned i = 0; i < lambda.size(); ++i)
+    for (unsigned k = i + 1; k < lambda.size(); ++k)
+      if (!ancestor(static_cast<int>(i), static_cast<int>(k))) t.zeros.push_back({i, k});
+  return t;
+}
+
 int run_derive(const DeriveOptions& o) {
   RobotDescription robot = read_robot_description(o.robot);
   apply_overrides(robot, parse_overrides(o.set));
@@ -96,6 +132,10 @@ int run_derive(const DeriveOptions& o) {
   std::vector<bool> christoffel_nonzero = p.nonzero(symbols);
   std::string coordinate_list;
   for (const auto& c : d.coordinates) coordinate_list += (coordinate_list.empty() ? "" : ", ") + c.name;
+  const TreeStructure tree = tree_structure(robot, d);
+  for (auto [i, k] : tree.zeros)
+    if (!d.inertia(i, k).is_zero())
+      throw std::logic_error("derive: h_" + d.coordinates[i].name + d.coordinates[k].name + " is not an exact zero");
 
   if (o.json) {
     nlohmann::json j;
@@ -131,6 +171,16 @@ int run_derive(const DeriveOptions& o) {
       j["base_angular_velocity_map"] = map_json(d.free_floating->base_angular_map);
       j["base_linear_velocity_map"] = map_json(d.free_floating->base_linear_map);
     }
+    if (robot.is_tree()) {
+      nlohmann::json t;
+      t["parents"] = tree.parent;
+      t["branches"] = nlohmann::json::array();
+      for (const auto& [name, joints] : tree.branches) t["branches"].push_back({{"first_link", name}, {"joints", joints}});
+      t["H_zero_by_structure"] = nlohmann::json::array();
+      for (auto [i, k] : tree.zeros) t["H_zero_by_structure"].push_back({d.coordinates[i].name, d.coordinates[k].name});
+      t["branches_coupled_by_base"] = tree.coupled_by_base;
+      j["tree"] = t;
+    }
     if (d.gravity) {
       j["gravity"] = nlohmann::json::array();
       for (unsigned i = 0; i < n; ++i) j["gravity"].push_back(show((*d.gravity)(i, 0)));
@@ -143,6 +193,19 @@ int run_derive(const DeriveOptions& o) {
   std::cout << fmt::format("robot {} ({} base, {} geometry): coordinates {}\n", robot.name, to_string(robot.base.mode),
                            robot.geometry == Geometry::planar ? "planar" : "spatial", coordinate_list);
   std::cout << "notation: cN = cos(qN), sN = sin(qN), qNd = time derivative of qN\n\n";
+  if (robot.is_tree()) {
+    std::cout << "Kinematic tree (parent of each joint, Featherstone's lambda):";
+    for (std::size_t k = 0; k < tree.parent.size(); ++k)
+      std::cout << fmt::format("{} {} <- {}", k ? "," : "", d.kinematics.joints[k].name, tree.parent[k]);
+    std::cout << "\n  branches on the base:";
+    for (const auto& [name, joints] : tree.branches) std::cout << fmt::format(" {} ({})", name, fmt::join(joints, ", "));
+    if (tree.coupled_by_base)
+      std::cout << "\n  H is dense: the eliminated base motion couples every branch (zero momentum, eqs. A2-A4)\n\n";
+    else
+      std::cout << fmt::format("\n  H sparsity: {} of {} entries above the diagonal vanish by the tree (neither joint moves the "
+                               "other's body; exact zeros)\n\n",
+                               tree.zeros.size(), d.dof() * (d.dof() - 1) / 2);
+  }
   if (d.free_floating) {
     // The reduction in the paper's A2 form: small polynomials, then the rational H*.
     const auto& ff = *d.free_floating;

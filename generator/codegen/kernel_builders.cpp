@@ -26,6 +26,7 @@ RobotKernels build_all(KernelContext& c) {
   r.christoffel = c.options.christoffel == GenerateOptions::Christoffel::always ||
                   (c.options.christoffel == GenerateOptions::Christoffel::automatic && c.n <= 4);
   r.support_sources.push_back(ldlt_source());
+  if (!inertia_tree(c.d).empty()) r.support_sources.push_back(tree_ltdl_source());
   if (r.free_floating) {
     r.support_sources.push_back(free_floating_source());
     r.support_sources.push_back(christoffel_source());

@@ -6,6 +6,8 @@ namespace recoverdyn::codegen {
 
 std::string ldlt_source() { return support_text::ldlt; }
 
+std::string tree_ltdl_source() { return support_text::tree_ltdl; }
+
 std::string base_definite_source() { return support_text::base_definite; }
 
 std::string free_floating_source() {
@@ -31,6 +33,39 @@ OperationCount ldlt_solve_count(int n) {
   c.multiplications = static_cast<long>(n) * (n - 1);
   c.additions = static_cast<long>(n) * (n - 1);
   c.divisions = n;
+  return c;
+}
+
+namespace {
+// Number of proper ancestors of row k.
+long depth(const std::vector<int>& lambda, int k) {
+  long d = 0;
+  for (int i = lambda[static_cast<std::size_t>(k)]; i >= 0; i = lambda[static_cast<std::size_t>(i)]) ++d;
+  return d;
+}
+}  // namespace
+
+OperationCount tree_ltdl_factor_count(const std::vector<int>& lambda) {
+  OperationCount c;
+  for (int k = 0; k < static_cast<int>(lambda.size()); ++k) {
+    c.divisions += 1;
+    for (int i = lambda[static_cast<std::size_t>(k)]; i >= 0; i = lambda[static_cast<std::size_t>(i)]) {
+      const long inner = depth(lambda, i) + 1;
+      c.multiplications += 1 + inner;
+      c.additions += inner;
+    }
+  }
+  return c;
+}
+
+OperationCount tree_ltdl_solve_count(const std::vector<int>& lambda) {
+  OperationCount c;
+  for (int k = 0; k < static_cast<int>(lambda.size()); ++k) {
+    const long d = depth(lambda, k);
+    c.multiplications += 2 * d;
+    c.additions += 2 * d;
+    c.divisions += 1;
+  }
   return c;
 }
 

@@ -61,6 +61,8 @@ void Reader::read_parent(const YAML::Node& node, const std::string& f, std::size
 void Reader::read_end_effectors(const YAML::Node& node) {
   const bool planar = robot_.geometry == Geometry::planar;
   if (!node.IsMap() || node.size() == 0) fail(node, "end_effectors", "expected a mapping name: {link, xyz}");
+  if (dh_convention_ == DhConvention::standard)
+    fail(node, "end_effectors", "a standard DH table moves link frames; give the tool point with end_effector");
   std::set<std::string> names;
   for (const auto& kv : node) {
     const std::string name = key_name(kv.first, "end_effectors");

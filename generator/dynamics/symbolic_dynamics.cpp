@@ -215,4 +215,30 @@ SymbolicDynamics derive_dynamics(const RobotDescription& robot, const Derivation
   return d;
 }
 
+std::vector<int> inertia_tree(const SymbolicDynamics& d) {
+  const KinematicModel& kin = d.kinematics;
+  const BaseMode mode = d.robot ? d.robot->base.mode : kin.base_mode;
+  if (!kin.is_tree() || !kin.motors.empty() || mode == BaseMode::free_floating || mode == BaseMode::attitude_controlled)
+    return {};
+  std::vector<int> row_of_link(kin.joints.size(), -1), lambda(d.dof(), -1);
+  int last_base_row = -1;
+  for (std::size_t i = 0; i < d.dof(); ++i) {
+    for (std::size_t k = 0; k < kin.joints.size(); ++k)
+      if (d.coordinates[i].name == kin.joints[k].name) row_of_link[k] = static_cast<int>(i);
+  }
+  for (std::size_t i = 0; i < d.dof(); ++i) {
+    bool joint = false;
+    for (std::size_t k = 0; k < kin.joints.size(); ++k) {
+      if (row_of_link[k] != static_cast<int>(i)) continue;
+      joint = true;
+      lambda[i] = kin.parents[k] < 0 ? last_base_row : row_of_link[static_cast<std::size_t>(kin.parents[k])];
+    }
+    if (!joint) {
+      lambda[i] = last_base_row;  // base rows come first, one after the other
+      last_base_row = static_cast<int>(i);
+    }
+  }
+  return lambda;
+}
+
 }  // namespace recoverdyn

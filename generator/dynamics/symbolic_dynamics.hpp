@@ -57,4 +57,10 @@ struct DerivationOptions {
 
 SymbolicDynamics derive_dynamics(const RobotDescription& robot, const DerivationOptions& options = {});
 
+// The rows of H as a tree (Featherstone's lambda over the coordinates): row k's parent row, -1
+// at a root; floating-base rows form a chain the branches hang from. H_ik is then an exact zero
+// unless one of i, k is the other's ancestor. Empty when H has no such zeros: a serial chain, a
+// base eliminated by momentum conservation (it couples every branch), flexible joints.
+std::vector<int> inertia_tree(const SymbolicDynamics& d);
+
 }  // namespace recoverdyn

@@ -39,6 +39,11 @@ bool KinematicModel::is_tree() const {
   return false;
 }
 
+std::size_t KinematicModel::branch_root(std::size_t k) const {
+  while (parents[k] >= 0) k = static_cast<std::size_t>(parents[k]);
+  return k;
+}
+
 KinematicModel build_kinematics(const RobotDescription& robot) {
   KinematicModel m;
   m.geometry = robot.geometry;

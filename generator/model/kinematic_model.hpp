@@ -56,6 +56,8 @@ struct KinematicModel {
   // Is joint j on the path from the base to link k (j == k included)?
   bool supports(std::size_t j, std::size_t k) const;
   bool is_tree() const;
+  // The branch of link k: its ancestor on the base (k itself for a link on the base).
+  std::size_t branch_root(std::size_t k) const;
 };
 
 KinematicModel build_kinematics(const RobotDescription& robot);

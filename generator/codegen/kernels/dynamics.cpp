@@ -58,11 +58,19 @@ void build_inverse_and_forward_dynamics(KernelContext& c, Formulation& formulati
                         "Accelerations qdd = H^-1 (tau - C qd" + std::string(c.has_extra_forces() ? " - forces" : "") +
                             ") by an emitted L D L^T of H (no heap). Status::singular (qdd = 0) when H is not "
                             "positive definite numerically.");
-  k.body = dynamics_call +
+  // A tree's H has exact zeros between branches: Featherstone's L^T D L over the rows' parent
+  // array factors it without fill-in, skipping them (a serial chain keeps the dense L D L^T).
+  const std::vector<int> lambda = inertia_tree(c.d);
+  std::string parents;
+  for (int p : lambda) parents += (parents.empty() ? "" : ", ") + std::to_string(p);
+  const std::string factor = lambda.empty() ? "ldlt_factor<dof>(H)" : "tree_ltdl_factor<dof>(H, lambda)";
+  const std::string solve = lambda.empty() ? "ldlt_solve<dof>(H, qdd)" : "tree_ltdl_solve<dof>(H, lambda, qdd)";
+  k.body = dynamics_call + (lambda.empty() ? "" : "  static constexpr int lambda[dof] = {" + parents + "};\n") +
            "  for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];\n"
-           "  if (!ldlt_factor<dof>(H)) {\n    for (int i = 0; i < dof; ++i) qdd[i] = 0.0;\n"
-           "    return Status::singular;\n  }\n  ldlt_solve<dof>(H, qdd);\n  return Status::ok;\n";
-  k.count = dynamics + ldlt_factor_count(c.n) + ldlt_solve_count(c.n);
+           "  if (!" + factor + ") {\n    for (int i = 0; i < dof; ++i) qdd[i] = 0.0;\n"
+           "    return Status::singular;\n  }\n  " + solve + ";\n  return Status::ok;\n";
+  k.count = dynamics + (lambda.empty() ? ldlt_factor_count(c.n) + ldlt_solve_count(c.n)
+                                       : tree_ltdl_factor_count(lambda) + tree_ltdl_solve_count(lambda));
   k.count.additions += c.n;
   c.result.kernels.push_back(k);
 }

@@ -8,6 +8,7 @@
 namespace recoverdyn::codegen::support_text {
 
 extern const char* const ldlt;              // ldlt_factor<n>, ldlt_solve<n>
+extern const char* const tree_ltdl;         // tree_ltdl_factor<n>, tree_ltdl_solve<n> (kinematic trees)
 extern const char* const eliminate_base;    // Schur complement of the free-floating base
 extern const char* const base_definite;     // H_bb definiteness from the closed-form by-products
 extern const char* const base_inverse;      // BaseInverse, base_inverse, base_solve, reduced_inertia_derivative
