@@ -2,6 +2,12 @@
 // --registry`; do not edit.
 #include "generated/registry.hpp"
 
+namespace recoverdyn::generated::dual_arm_free_floating {
+const runtime::KernelTable& kernel_table();
+}
+namespace recoverdyn::generated::dual_arm_spatial_free_floating {
+const runtime::KernelTable& kernel_table();
+}
 namespace recoverdyn::generated::iiwa7_fixed {
 const runtime::KernelTable& kernel_table();
 }
@@ -40,6 +46,8 @@ namespace recoverdyn::generated {
 
 const std::vector<const runtime::KernelTable*>& builtin_robots() {
   static const std::vector<const runtime::KernelTable*> tables = {
+      &dual_arm_free_floating::kernel_table(),
+      &dual_arm_spatial_free_floating::kernel_table(),
       &iiwa7_fixed::kernel_table(),
       &iiwa7_free_floating::kernel_table(),
       &np2015_flexible_planar::kernel_table(),

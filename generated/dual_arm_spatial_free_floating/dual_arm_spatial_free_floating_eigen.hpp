@@ -1,0 +1,1257 @@
+// dual_arm_spatial_free_floating: Eigen::Matrix overloads of the generated kernels (row-major
+// matrices). Generated from robots/dual_arm_spatial_free_floating.yaml; do not edit.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "dual_arm_spatial_free_floating.hpp"
+
+namespace recoverdyn::generated::dual_arm_spatial_free_floating {
+
+inline void full_mass_matrix(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 18, 18, Eigen::RowMajor>& Hf, const Parameters& p = Parameters{}) {
+  return full_mass_matrix(q.data(), Hf.data(), p);
+}
+inline void mass_matrix(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 12, 12, Eigen::RowMajor>& H, const Parameters& p = Parameters{}) {
+  return mass_matrix(q.data(), H.data(), p);
+}
+inline void bias(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 12, 1>& b, const Parameters& p = Parameters{}) {
+  return bias(q.data(), qd.data(), b.data(), p);
+}
+inline void coriolis_matrix(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 12, 12, Eigen::RowMajor>& C, const Parameters& p = Parameters{}) {
+  return coriolis_matrix(q.data(), qd.data(), C.data(), p);
+}
+inline double kinetic_energy(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Parameters& p = Parameters{}) {
+  return kinetic_energy(q.data(), qd.data(), p);
+}
+inline void momentum(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 12, 1>& momentum_vector, const Parameters& p = Parameters{}) {
+  return momentum(q.data(), qd.data(), momentum_vector.data(), p);
+}
+inline void base_velocity(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 3, 1>& omega0, Eigen::Matrix<double, 3, 1>& v0, const Parameters& p = Parameters{}) {
+  return base_velocity(q.data(), qd.data(), omega0.data(), v0.data(), p);
+}
+inline void generalized_jacobian(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 3, 12, Eigen::RowMajor>& J, const Parameters& p = Parameters{}) {
+  return generalized_jacobian(q.data(), J.data(), p);
+}
+inline void end_effectors_generalized_jacobian(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 6, 12, Eigen::RowMajor>& J, const Parameters& p = Parameters{}) {
+  return end_effectors_generalized_jacobian(q.data(), J.data(), p);
+}
+inline void base_cm_from_system_cm(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 3, 1>& r, const Parameters& p = Parameters{}) {
+  return base_cm_from_system_cm(q.data(), r.data(), p);
+}
+inline void dynamics(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 12, 12, Eigen::RowMajor>& H, Eigen::Matrix<double, 12, 1>& h, const Parameters& p = Parameters{}) {
+  return dynamics(q.data(), qd.data(), H.data(), h.data(), p);
+}
+inline void nonlinear_effects(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 12, 1>& h, const Parameters& p = Parameters{}) {
+  return nonlinear_effects(q.data(), qd.data(), h.data(), p);
+}
+inline void inverse_dynamics(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 12, 1>& qdd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}) {
+  return inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), p);
+}
+inline Status forward_dynamics(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 12, 1>& tau, Eigen::Matrix<double, 12, 1>& qdd, const Parameters& p = Parameters{}) {
+  return forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), p);
+}
+inline void end_effector(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 3, 1>& x, const Parameters& p = Parameters{}) {
+  return end_effector(q.data(), x.data(), p);
+}
+inline void end_effector_jacobian(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 3, 12, Eigen::RowMajor>& J, const Parameters& p = Parameters{}) {
+  return end_effector_jacobian(q.data(), J.data(), p);
+}
+inline void link_origins(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 12, 3, Eigen::RowMajor>& origins, const Parameters& p = Parameters{}) {
+  return link_origins(q.data(), origins.data(), p);
+}
+inline void end_effectors(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 2, 3, Eigen::RowMajor>& x, const Parameters& p = Parameters{}) {
+  return end_effectors(q.data(), x.data(), p);
+}
+inline void end_effectors_jacobian(const Eigen::Matrix<double, 12, 1>& q, Eigen::Matrix<double, 6, 12, Eigen::RowMajor>& J, const Parameters& p = Parameters{}) {
+  return end_effectors_jacobian(q.data(), J.data(), p);
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa1_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa1_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa1_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa1_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa1_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa1_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa2_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa2_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa2_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa2_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa2_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa2_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa3_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa3_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa3_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa3_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa3_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa3_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa4_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa4_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa4_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa4_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa4_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa4_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa5_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa5_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa5_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa5_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa5_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa5_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qa6_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qa6_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qa6_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qa6_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qa6_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qa6_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb1_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb1_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb1_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb1_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb1_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb1_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb2_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb2_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb2_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb2_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb2_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb2_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb3_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb3_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb3_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb3_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb3_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb3_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb4_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb4_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb4_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb4_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb4_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb4_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb5_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb5_sacrificed_qb6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb5_sacrificed_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb5_sacrificed_qb6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb5_acting_qb6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb5_acting_qb6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qa1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qa1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qa1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qa1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qa2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qa2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qa2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qa2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qa3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qa3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qa3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qa3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qa4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qa4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qa4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qa4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qa5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qa5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qa5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qa5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qa6(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qa6(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qa6(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qa6(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qb1(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qb1(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qb1(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qb1(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qb2(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qb2(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qb2(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qb2(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qb3(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qb3(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qb3(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qb3(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qb4(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qb4(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qb4(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qb4(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+inline Status reduced_dynamics_failed_qb6_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, Eigen::Matrix<double, 11, 11, Eigen::RowMajor>& H_reduced, Eigen::Matrix<double, 11, 1>& C_reduced, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return reduced_dynamics_failed_qb6_sacrificed_qb5(q.data(), qd.data(), H_reduced.data(), C_reduced.data(), p, singular_threshold);
+}
+inline Status failure_recovery_torque_failed_qb6_sacrificed_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, const Eigen::Matrix<double, 11, 1>& z_des, const Eigen::Matrix<double, 11, 1>& kp, const Eigen::Matrix<double, 11, 1>& kd, Eigen::Matrix<double, 12, 1>& tau, const Parameters& p = Parameters{}, double singular_threshold = default_singular_threshold) {
+  return failure_recovery_torque_failed_qb6_sacrificed_qb5(q.data(), qd.data(), z_des.data(), kp.data(), kd.data(), tau.data(), p, singular_threshold);
+}
+inline void pd_failure_recovery_torque_failed_qb6_acting_qb5(const Eigen::Matrix<double, 12, 1>& q, const Eigen::Matrix<double, 12, 1>& qd, double q_failed_des, double kp, double kd, Eigen::Matrix<double, 12, 1>& tau) {
+  return pd_failure_recovery_torque_failed_qb6_acting_qb5(q.data(), qd.data(), q_failed_des, kp, kd, tau.data());
+}
+
+}  // namespace recoverdyn::generated::dual_arm_spatial_free_floating
