@@ -22,6 +22,10 @@ enum class Status { ok = 0, singular = 1 };
 #include "generator/codegen/support/ldlt.inc"
 }  // namespace support_fixed
 
+namespace support_tree {
+#include "generator/codegen/support/tree_ltdl.inc"
+}  // namespace support_tree
+
 namespace support_spatial {
 constexpr int dof = 2;
 constexpr int base_dim = 6;
@@ -120,6 +124,53 @@ TEST_CASE("support code: L D L^T factors and solves a positive definite system, 
   CHECK_FALSE(support_fixed::ldlt_factor<3>(indefinite.data()));
 }
 
+TEST_CASE("support code: the tree L^T D L solves a tree-sparse system and touches nothing between branches",
+          "[codegen][support]") {
+  // Rows 0-1-2 (arm A) and 3-4 (arm B) on a common root, and 5 on row 1 (a finger): H_ik = 0
+  // unless one row is the other's ancestor. The zeros hold a marker the factorization must not read.
+  constexpr int n = 6;
+  const int lambda[n] = {-1, 0, 1, -1, 3, 1};
+  auto ancestor = [&](int a, int b) {
+    for (int r = b; r >= 0; r = lambda[r])
+      if (r == a) return true;
+    return false;
+  };
+  std::mt19937_64 rng(5);
+  RowMatrix A = random_spd(n, rng);
+  // Project onto the tree pattern by building H = L^T D L from a random tree-shaped L.
+  RowMatrix L = RowMatrix::Identity(n, n), D = RowMatrix::Zero(n, n);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < n; ++k) {
+    D(k, k) = 1.0 + std::abs(A(k, k));
+    for (int i = lambda[k]; i >= 0; i = lambda[i]) L(k, i) = u(rng);
+  }
+  RowMatrix H = L.transpose() * D * L;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k)
+      if (!ancestor(i, k) && !ancestor(k, i)) {
+        CHECK(std::abs(H(i, k)) < 1e-15);  // the tree pattern has no fill-in
+        H(i, k) = std::nan("");
+      }
+  RowMatrix LD = H;
+  REQUIRE(support_tree::tree_ltdl_factor<n>(LD.data(), lambda));
+  Eigen::Matrix<double, n, 1> b, x;
+  b << 0.3, -1.2, 2.0, 0.7, -0.4, 1.1;
+  x = b;
+  support_tree::tree_ltdl_solve<n>(LD.data(), lambda, x.data());
+  RowMatrix dense = H;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < n; ++k)
+      if (std::isnan(dense(i, k))) dense(i, k) = 0.0;
+  CHECK((dense * x - b).norm() <= 1e-12 * b.norm());
+  for (int k = 0; k < n; ++k) {
+    CHECK(std::abs(LD(k, k) - D(k, k)) <= 1e-12 * D(k, k));
+    for (int i = lambda[k]; i >= 0; i = lambda[i]) CHECK(std::abs(LD(k, i) - L(k, i)) <= 1e-12);
+  }
+  RowMatrix indefinite = dense;
+  indefinite(4, 4) = -1.0;
+  CHECK_FALSE(support_tree::tree_ltdl_factor<n>(indefinite.data(), lambda));
+}
+
 TEST_CASE("support code: the free-floating base elimination is the Schur complement", "[codegen][support]") {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 3; ++trial) {
@@ -198,6 +249,7 @@ TEST_CASE("support code: failure recovery (paper 1 eqs. 9-12) and its relative s
 TEST_CASE("support code: the generator emits these files byte for byte", "[codegen][support]") {
   const std::string dir = std::string(RECOVERDYN_SOURCE_DIR) + "/generator/codegen/support/";
   CHECK(recoverdyn::codegen::ldlt_source() == read(dir + "ldlt.inc"));
+  CHECK(recoverdyn::codegen::tree_ltdl_source() == read(dir + "tree_ltdl.inc"));
   CHECK(recoverdyn::codegen::christoffel_source() == read(dir + "christoffel.inc"));
   CHECK(recoverdyn::codegen::failure_recovery_source() == read(dir + "failure_recovery.inc"));
   CHECK(recoverdyn::codegen::base_definite_source() == read(dir + "base_definite.inc"));
