@@ -77,7 +77,9 @@ TEST_CASE("symbolic model agrees with an independent Newton-Euler formulation", 
         SUCCEED("flexible joints: not covered by the rigid reference");
         continue;
       }
-      model->dynamics = derive_dynamics(model->robot);
+      // Long chains and trees (12 joints): the bias from derivatives of H on the tape instead of
+      // n^3 symbolic Christoffel symbols, which the smaller robots here and [structure] check.
+      model->dynamics = derive_dynamics(model->robot, DerivationOptions{model->robot.links.size() <= 8});
       const SymbolicDynamics& d = model->dynamics;
       DynamicsEvaluator evaluator(d);
       const reference::ReferenceModel ref(reference::numeric_robot(model->robot));

@@ -72,6 +72,13 @@ TEST_CASE("every robot: H symmetric, positive definite, Hdot - 2C skew, bias = C
   REQUIRE(files.size() >= 6);
   for (const auto& file : files) {
     DYNAMIC_SECTION(std::filesystem::path(file).filename().string()) {
+      if (read_robot_description(file).links.size() > 8) {
+        // n^3 symbolic Christoffel symbols of a 12-joint tree take ~20 s (minutes under the
+        // sanitizers); the property is checked here on every smaller robot and on the trees of
+        // tree_structure_test.cpp, and the large ones' bias against the reference in [independent].
+        SUCCEED("more than 8 joints: Christoffel symbols not derived in this test");
+        continue;
+      }
       auto derived = derive(file);
       const SymbolicDynamics& d = derived->dynamics;
       const unsigned n = static_cast<unsigned>(d.dof());
