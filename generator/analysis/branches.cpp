@@ -3,6 +3,7 @@
 #include "generator/symbolic/expression_printer.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 namespace recoverdyn::analysis {
@@ -25,7 +26,7 @@ int link_of(const RobotDescription& robot, const Coordinate& c) {
   const std::string motor = "theta_m";
   if (c.name.compare(0, motor.size(), motor) == 0) {
     const std::string digits = c.name.substr(motor.size());
-    if (!digits.empty() && std::all_of(digits.begin(), digits.end(), ::isdigit)) {
+    if (!digits.empty() && std::all_of(digits.begin(), digits.end(), [](unsigned char ch) { return std::isdigit(ch) != 0; })) {
       const int k = std::stoi(digits) - 1;
       if (k >= 0 && k < static_cast<int>(robot.links.size())) return k;
     }
