@@ -68,7 +68,10 @@ void Reader::read_end_effectors(const YAML::Node& node) {
     const std::string name = key_name(kv.first, "end_effectors");
     const std::string f = "end_effectors." + name;
     identifier(kv.first, f);
-    if (name == "ee" || name == "base") fail(kv.first, f, "'" + name + "' names the primary end effector's or the base's CSV columns");
+    const bool joint_column = name.size() > 5 && name.compare(0, 5, "joint") == 0 &&
+                              name.find_first_not_of("0123456789", 5) == std::string::npos;
+    if (name == "ee" || name == "base" || joint_column)
+      fail(kv.first, f, "'" + name + "' names the primary end effector's, the base's or a joint's CSV columns");
     for (const auto& link : robot_.links)
       if (link.name == name) fail(kv.first, f, "'" + name + "' is also a link name");
     const YAML::Node& e = kv.second;

@@ -102,6 +102,7 @@ TEST_CASE("malformed trees are rejected with file, line and field", "[descriptio
   check_rejection(dual("", "end_effectors:\n  tool: {link: z3}\n"), 10, "end_effectors.tool.link", "no link named 'z3'");
   check_rejection(dual("", "end_effectors:\n  a1: {link: a1}\n"), 10, "end_effectors.a1", "also a link name");
   check_rejection(dual("", "end_effectors:\n  ee: {link: a1}\n"), 10, "end_effectors.ee", "primary end effector");
+  check_rejection(dual("", "end_effectors:\n  joint2: {link: a1}\n"), 10, "end_effectors.joint2", "CSV columns");
   // a parent link without r cannot place its child
   check_rejection("robot: t\ngeometry: planar\nbase: {mode: fixed}\nlinks:\n  - {name: a1, l: 0.5, m: 4, I: 0.3}\n"
                   "  - {name: a2, l: 0.5, m: 3, I: 0.2}\n  - {name: a3, parent: a1, l: 0.5, m: 3, I: 0.2}\n",
