@@ -73,7 +73,9 @@ TEST_CASE("generated kernels agree with the symbolic model at random states", "[
   for (const auto& rc : all_robots()) {
     const runtime::KernelTable* k = generated::builtin_registry().find(rc.robot.name);
     REQUIRE(k != nullptr);
-    SymbolicDynamics d = derive_dynamics(rc.robot);
+    // Over 8 joints (the 12-joint dual arm) the reference bias comes from H's tape derivatives
+    // instead of n^3 symbolic Christoffel symbols (seconds, minutes under the sanitizers).
+    SymbolicDynamics d = derive_dynamics(rc.robot, DerivationOptions{rc.robot.links.size() <= 8});
     DynamicsEvaluator evaluator(d);
     const int n = k->dof;
     REQUIRE(static_cast<std::size_t>(n) == d.dof());
