@@ -218,6 +218,8 @@ int run_plot(const PlotOptions& o) {
   const Table t = read_csv(o.csv);
   const std::string prefix = o.prefix.empty() ? (fs::path(o.csv).parent_path() / fs::path(o.csv).stem()).string() : o.prefix;
   const std::string title = fs::path(o.csv).stem().string();
+  if (const fs::path folder = fs::path(prefix).parent_path(); !folder.empty() && !fs::is_directory(folder))
+    throw UsageError("--prefix: folder '" + folder.string() + "' does not exist (create it, or give another prefix)");
   const fs::path work = fs::temp_directory_path() / fmt::format("recoverdyn-plot-{}", static_cast<long>(::getpid()));
   fs::create_directories(work);
 
