@@ -1,4 +1,5 @@
 // recoverdyn derive ROBOT.yaml [--latex] [--json]: the symbolic model in readable form.
+#include "generator/analysis/exact_zero.hpp"
 #include "generator/analysis/modular_torus.hpp"
 #include "generator/cli/cli_common.hpp"
 #include "generator/description/description_reader.hpp"
@@ -54,6 +55,11 @@ class Presenter {
     std::size_t nodes = tape.node_count();  // not size(): that depends on GiNaC's sign choices
     bool rational = false;
     for (const auto& op : tape.ops()) rational = rational || (op.kind == TapeOp::Kind::pow && op.exponent < 0);
+    // A rational entry through many angles (the momentum-reduced H* of a tree) costs polynomial
+    // gcds that grow steeply with the angles: the analysis' limit (exact_zero.hpp) applies here.
+    if (rational && analysis::expression_facts(e, coordinates_, parameters_).angles > analysis::kMaxAnglesRational)
+      return fmt::format("<{} shared subexpressions, rational in more than {} angles; see `recoverdyn generate`>", nodes,
+                         analysis::kMaxAnglesRational);
     if (!rational && nodes <= max_nodes_ / 2) return print(canon_.canonical(e));
     if (nodes <= (rational ? max_nodes_ / 2 : max_nodes_))
       return print(canon_.canonical(e.subs(values_))) + (parameters_.empty() ? "" : "   [parameters at their values]");
