@@ -1,5 +1,6 @@
 // recoverdyn evaluate ROBOT.yaml --q ... --qd ... --json: numeric values of the model at one state.
 #include "generator/cli/cli_common.hpp"
+#include "generator/cli/dynamics_derivatives.hpp"
 #include "generator/description/description_reader.hpp"
 #include "generator/dynamics/numeric_evaluation.hpp"
 #include "generator/dynamics/recursive_evaluation.hpp"
@@ -10,6 +11,8 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <utility>
 
 namespace recoverdyn::cli {
 
@@ -17,14 +20,52 @@ namespace {
 
 struct EvaluateOptions {
   std::string robot;
-  std::string q, qd;
+  std::string q, qd, qdd, tau;
   bool json = false;
+  bool derivatives = false;
   std::vector<std::string> set;
 };
 
 void require_finite(const std::vector<double>& v, const char* what) {
   for (double x : v)
     if (!std::isfinite(x)) throw std::runtime_error(std::string("non-finite ") + what + " (singular configuration?)");
+}
+
+std::vector<double> vector_option(const std::string& text, const char* option, std::size_t n, const std::string& names) {
+  if (text.empty()) return std::vector<double>(n, 0.0);
+  std::vector<double> v = parse_value_list(text, option);
+  if (v.size() != n) throw UsageError(fmt::format("{}: expected {} values ({}), got {}", option, n, names, v.size()));
+  return v;
+}
+
+// --derivatives: exact partials of the inverse dynamics at --qdd and of the forward dynamics at
+// --tau (dynamics_derivatives.hpp), added to the JSON object and the text.
+void add_derivatives(const RobotDescription& robot, const EvaluateOptions& o, const std::vector<double>& q,
+                     const std::vector<double>& qd, const std::string& names, nlohmann::json& j, std::ostream& text) {
+  const DynamicsDerivatives derivatives(robot);
+  const std::size_t n = derivatives.dof();
+  const std::vector<double> qdd = vector_option(o.qdd, "--qdd", n, names);
+  const std::vector<double> tau = vector_option(o.tau, "--tau", n, names);
+  const InverseDynamicsDerivatives id = derivatives.inverse(q, qd, qdd);
+  ForwardDynamicsDerivatives fd;
+  try {
+    fd = derivatives.forward(q, qd, tau);
+  } catch (const std::domain_error& e) {
+    throw UsageError(std::string("--q: ") + e.what());
+  }
+  const std::pair<const char*, const Matrix*> blocks[] = {{"dtau_dq", &id.dtau_dq}, {"dtau_dqd", &id.dtau_dqd},
+      {"dqdd_dq", &fd.dqdd_dq}, {"dqdd_dqd", &fd.dqdd_dqd}, {"dqdd_dtau", &fd.dqdd_dtau}};
+  for (const auto& [key, m] : blocks) {
+    for (const auto& row : *m) require_finite(row, key);
+    j[key] = *m;
+    text << key << " =\n";
+    for (const auto& row : *m) text << fmt::format("  [{:.12g}]\n", fmt::join(row, ", "));
+  }
+  j["qdd"] = qdd;
+  j["tau"] = tau;
+  j["tau_at_qdd"] = id.tau;
+  j["qdd_at_tau"] = fd.qdd;
+  text << fmt::format("tau at qdd = [{:.12g}]\nqdd at tau = [{:.12g}]\n", fmt::join(id.tau, ", "), fmt::join(fd.qdd, ", "));
 }
 
 int run_evaluate(const EvaluateOptions& o) {
@@ -74,6 +115,9 @@ int run_evaluate(const EvaluateOptions& o) {
     j["base_linear_velocity"] = *r.base_linear_velocity;
     j["base_velocity_frame"] = "base";
   }
+  std::ostringstream derivative_text;
+  if (o.derivatives) add_derivatives(robot, o, q, qd, names, j, derivative_text);
+  else if (!o.qdd.empty() || !o.tau.empty()) throw UsageError("--qdd, --tau: only with --derivatives");
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -87,6 +131,7 @@ int run_evaluate(const EvaluateOptions& o) {
       std::cout << fmt::format("base angular velocity (base frame) = [{:.12g}]\n", fmt::join(*r.base_angular_velocity, ", "));
       std::cout << fmt::format("base linear velocity (base frame) = [{:.12g}]\n", fmt::join(*r.base_linear_velocity, ", "));
     }
+    std::cout << derivative_text.str();
   }
   return 0;
 }
@@ -99,6 +144,9 @@ void register_evaluate(CLI::App& app, CommandRunner& run) {
   sub->add_option("robot", o->robot, "robot description (YAML)")->required();
   sub->add_option("--q", o->q, "coordinates, comma-separated (rad, m)");
   sub->add_option("--qd", o->qd, "rates, comma-separated (rad/s, m/s)");
+  sub->add_option("--qdd", o->qdd, "accelerations for --derivatives' dtau_dq, dtau_dqd (default 0)");
+  sub->add_option("--tau", o->tau, "generalized forces for --derivatives' dqdd_* (default 0)");
+  sub->add_flag("--derivatives", o->derivatives, "add the exact partials of the inverse and forward dynamics");
   sub->add_flag("--json", o->json, "print one JSON object");
   sub->add_option("--set", o->set, "override symbol defaults: name=value[,name=value]");
   sub->callback([o, &run] { run = [o] { return run_evaluate(*o); }; });
