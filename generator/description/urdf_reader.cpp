@@ -129,7 +129,8 @@ RobotDescription description_of(const Chain& chain) {
   d.tip = vector_of(chain.tool.value_or(matrix(3, 1)));
   // A tree: every leaf's point (the YAML reader's end_effectors: the first is also the tip).
   for (const auto& e : chain.end_effectors)
-    d.end_effectors.push_back(EndEffectorDescription{e.name, static_cast<int>(e.body), vector_of(e.xyz), chain.bodies[e.body].line});
+    d.end_effectors.push_back(
+        EndEffectorDescription{e.name, static_cast<int>(e.body), vector_of(e.xyz), chain.bodies[e.body].line});
   if (!d.end_effectors.empty()) {
     d.tip = d.end_effectors.front().xyz;
     d.tip_link = d.end_effectors.front().link;

@@ -179,8 +179,9 @@ UrdfExport Writer::run(const std::string& urdf_file_name) {
   // names a leaf's end effector after its one tool link); the first is the tip.
   std::string end_effector_link;
   for (const auto& e : robot_.end_effectors) {
-    urdf += fmt::format("  <joint name=\"{}_joint\" type=\"fixed\">\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n", e.name,
-                        robot_.links[static_cast<std::size_t>(e.link)].name, e.name);
+    urdf += fmt::format("  <joint name=\"{}_joint\" type=\"fixed\">\n    <parent link=\"{}\"/>\n", e.name,
+                        robot_.links[static_cast<std::size_t>(e.link)].name);
+    urdf += fmt::format("    <child link=\"{}\"/>\n", e.name);
     urdf += fmt::format("    <origin xyz=\"{}\" rpy=\"0 0 0\"/>\n  </joint>\n  <link name=\"{}\"/>\n", triple(e.xyz), e.name);
     for (const auto& c : e.xyz)
       if (c.symbol) notes_.push_back("end effector " + e.name + ": design symbols are exported at their values");

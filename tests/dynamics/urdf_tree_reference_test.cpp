@@ -51,7 +51,8 @@ RobotDescription imported(const std::string& relative_path, const char* base_mod
   options.end_effector_link = tool;
   const std::string path = source_path(relative_path);
   RobotDescription robot = import_urdf(read_text(path), path, options).model;
-  if (gravity) robot.gravity = Vector3P{Parameter{0, {}, 0}, Parameter{0, {}, 0}, Parameter{GiNaC::numeric(-981, 100), {}, GiNaC::numeric(-981, 100)}};
+  const GiNaC::numeric g(-981, 100);
+  if (gravity) robot.gravity = Vector3P{Parameter{0, {}, 0}, Parameter{0, {}, 0}, Parameter{g, {}, g}};
   return robot;
 }
 

@@ -153,7 +153,8 @@ TEST_CASE("URDF: the Panda with both fingers is a tree with a leaf per finger", 
 TEST_CASE("URDF: the Panda's finger tree in numbers", "[inputs][urdf][tree]") {
   RobotDescription tree = import_file(panda, MimicJoints::independent).model;
   RobotDescription fixed = import_file(panda, MimicJoints::fixed).model;
-  tree.gravity = fixed.gravity = Vector3P{Parameter{0, {}, 0}, Parameter{0, {}, 0}, Parameter{GiNaC::numeric(-981, 100), {}, GiNaC::numeric(-981, 100)}};
+  const GiNaC::numeric g(-981, 100);
+  tree.gravity = fixed.gravity = Vector3P{Parameter{0, {}, 0}, Parameter{0, {}, 0}, Parameter{g, {}, g}};
   RecursiveEvaluator recursive(tree), serial(fixed);
   SymbolicDynamics lagrangian_model = derive_dynamics(tree, DerivationOptions{false});
   DynamicsEvaluator lagrangian(lagrangian_model);
@@ -319,7 +320,8 @@ void check_same_dynamics(const RobotDescription& a, const RobotDescription& b, u
     double dH = 0, db = 0, bias_scale = 0, dtip = 0;
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = 0; j < n; ++j) dH = std::max(dH, std::abs(ra.H[i][j] - rb.H[to_b[i]][to_b[j]]));
-      const double ba = ra.bias[i] + (ra.gravity ? (*ra.gravity)[i] : 0), bb = rb.bias[to_b[i]] + (rb.gravity ? (*rb.gravity)[to_b[i]] : 0);
+      const double ba = ra.bias[i] + (ra.gravity ? (*ra.gravity)[i] : 0);
+      const double bb = rb.bias[to_b[i]] + (rb.gravity ? (*rb.gravity)[to_b[i]] : 0);
       db = std::max(db, std::abs(ba - bb));
       bias_scale = std::max(bias_scale, std::abs(ba));
     }
