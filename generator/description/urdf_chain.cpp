@@ -264,13 +264,17 @@ void UrdfImporter::choose_tool(Chain& chain) {
 
 // A tree's end effectors: one per leaf body (a body no joint is mounted on), in body order, at the
 // origin of its one merged fixed leaf (a tool frame) and named after it, else at the body's frame
-// origin, named <link>_ee. An end_effector_link (a link fixed to any moving body) comes first,
+// origin, named <link>_ee (`_ee` appended again to a name the CSV columns or a link already use).
+// An end_effector_link (a link fixed to any moving body) comes first,
 // so it is the tip the end_effector kernel computes; its body gets no second one.
 void UrdfImporter::choose_end_effectors(Chain& chain) {
   std::set<std::string> taken = {"ee", "base"};  // CSV columns of the primary end effector and the base
   for (const MovingBody& b : bodies_) taken.insert(b.link_name);
+  auto joint_columns = [](const std::string& name) {  // joint<k>_* are the joints' CSV columns
+    return name.size() > 5 && name.compare(0, 5, "joint") == 0 && name.find_first_not_of("0123456789", 5) == std::string::npos;
+  };
   auto add = [&](std::string name, std::size_t body, const matrix& xyz, const std::string& where) {
-    while (taken.count(name)) name += "_ee";
+    while (taken.count(name) || joint_columns(name)) name += "_ee";
     taken.insert(name);
     chain.end_effectors.push_back(EndEffectorPoint{name, body, xyz});
     notes_.push_back("end effector '" + name + "': " + where);

@@ -354,3 +354,18 @@ TEST_CASE("URDF: a tree exported as URDF imports back to the same dynamics", "[i
     check_same_dynamics(panda_tree, back, 1522);
   }
 }
+
+TEST_CASE("URDF: end effector names stay clear of the CSV columns", "[inputs][urdf][tree]") {
+  const std::string seed = read_text(source_path("tests/data/fuzz/urdf/tree_two_arms_and_fingers.urdf"));
+  for (const auto& [tool, expected] : {std::pair{"joint2", "joint2_ee"}, std::pair{"ee", "ee_ee"}, std::pair{"joint12", "joint12_ee"}}) {
+    std::string text = seed;
+    for (std::size_t at = text.find("tool_b\""); at != std::string::npos; at = text.find("tool_b\"", at))
+      text.replace(at, 6, tool);
+    UrdfImport imported = import_urdf(text, "tree.urdf");
+    for (const RobotDescription& robot : {imported.model, through_yaml(imported)}) {
+      REQUIRE(robot.end_effectors.size() == 3);
+      CHECK(robot.end_effectors[2].name == expected);
+      CHECK(robot.links[static_cast<std::size_t>(robot.end_effectors[2].link)].name == "b1");
+    }
+  }
+}
