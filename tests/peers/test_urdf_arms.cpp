@@ -47,6 +47,13 @@ TEST_CASE("free-floating arms with general joint-origin angles agree with MuJoCo
   for (const char* robot : {"kinova_gen3_free_floating", "iiwa7_free_floating_general_angles", "panda_free_floating"})
     SECTION(robot) { check_against_peers(robot, seed++); }
 }
+// A real URDF tree: the Panda with both fingers on its hand (the mimic finger imported as its
+// own coordinate, tests/peers/data/panda_fingers.yaml). Baxter's two arms agree as well (overlays
+// baxter*.yaml, H <= 3e-12, bias <= 2.3e-11) but take tens of seconds to derive, so they are not
+// here; tests/dynamics/urdf_tree_reference_test.cpp checks them against the reference dynamics.
+TEST_CASE("a real URDF tree on a fixed base agrees with MuJoCo and DART", "[peers][mujoco][dart][urdf][tree]") {
+  check_against_peers("panda_fingers", 221);
+}
 #else
 TEST_CASE("real arm URDFs against the peers", "[peers][urdf]") {
   WARN("SKIPPED: neither MuJoCo nor DART found; the URDF arms were not cross-validated");
