@@ -1,6 +1,7 @@
 // recoverdyn: symbolic dynamics, exact failure-recoverability analysis and code generation
 // for space manipulators. Each subcommand lives in its own *_command.cpp.
 #include "generator/cli/cli_common.hpp"
+#include "generator/cli/linearize_command.hpp"
 #include "support/input_error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   cli::register_import(app, run);
   cli::register_export(app, run);
   cli::register_compile(app, run);
+  cli::register_linearize(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
