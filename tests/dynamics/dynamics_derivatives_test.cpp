@@ -66,11 +66,17 @@ struct ValueModel {
   }
 };
 
-// Central differences of f along every entry of x (step 1e-5 max(1, |x_k|): truncation ~1e-10).
-MatrixXd central_differences(const std::function<VectorXd(const std::vector<double>&)>& f, const std::vector<double>& x) {
+// Central differences of f along every entry of x, step `relative` max(1, |x_k|). The step per
+// variable: q enters through sines and cosines (1e-5: truncation ~1e-10, round-off ~1e-11); tau
+// and qd enter linearly and quadratically (dampers: linearly), where a central difference has no
+// truncation error at all, so a long step keeps the round-off of stiff springs (np2015: H^-1
+// against forces ~1e3) out of the quotient.
+constexpr double kAngleStep = 1e-5, kRateStep = 1e-2, kForceStep = 1e-1;
+MatrixXd central_differences(const std::function<VectorXd(const std::vector<double>&)>& f, const std::vector<double>& x,
+                             double relative) {
   MatrixXd J;
   for (std::size_t k = 0; k < x.size(); ++k) {
-    const double h = 1e-5 * std::max(1.0, std::abs(x[k]));
+    const double h = relative * std::max(1.0, std::abs(x[k]));
     std::vector<double> plus = x, minus = x;
     plus[k] += h;
     minus[k] -= h;
@@ -95,10 +101,11 @@ RobotDescription robot_named(const std::string& name) {
 }  // namespace
 
 TEST_CASE("evaluate --derivatives agrees with central differences of the values", "[derivatives]") {
-  const std::string name = GENERATE(as<std::string>{}, "pd1991_fixed_2link", "pd1991_free_floating", "iiwa7_fixed",
-                                    "np2015_flexible_planar");
-  INFO(name);
-  const RobotDescription robot = robot_named(name);
+  // Every robot (rigid chains and trees: the Newton-Euler bindings; flexible joints and moving
+  // bases: the Lagrangian tape), and the floating-base test robots.
+  const std::string file = GENERATE(from_range(testing::all_dynamics_test_robots()));
+  INFO(file);
+  const RobotDescription robot = read_robot_description(file);
   const DynamicsDerivatives derivatives(robot);
   const ValueModel values(robot);
   const std::size_t n = derivatives.dof();
@@ -114,14 +121,14 @@ TEST_CASE("evaluate --derivatives agrees with central differences of the values"
   const InverseDynamicsDerivatives id = derivatives.inverse(q, qd, qdd);
   const VectorXd tau_value = values.tau(q, qd, qdd);
   CHECK((to_vector(id.tau) - tau_value).norm() <= 1e-10 * std::max(1.0, tau_value.norm()));
-  check_relative(id.dtau_dq, central_differences([&](const std::vector<double>& x) { return values.tau(x, qd, qdd); }, q), "dtau_dq");
-  check_relative(id.dtau_dqd, central_differences([&](const std::vector<double>& x) { return values.tau(q, x, qdd); }, qd), "dtau_dqd");
+  check_relative(id.dtau_dq, central_differences([&](const std::vector<double>& x) { return values.tau(x, qd, qdd); }, q, kAngleStep), "dtau_dq");
+  check_relative(id.dtau_dqd, central_differences([&](const std::vector<double>& x) { return values.tau(q, x, qdd); }, qd, kRateStep), "dtau_dqd");
 
   const ForwardDynamicsDerivatives fd = derivatives.forward(q, qd, tau);
   CHECK((to_vector(fd.qdd) - values.qdd(q, qd, tau)).norm() <= 1e-9 * std::max(1.0, to_vector(fd.qdd).norm()));
-  check_relative(fd.dqdd_dq, central_differences([&](const std::vector<double>& x) { return values.qdd(x, qd, tau); }, q), "dqdd_dq");
-  check_relative(fd.dqdd_dqd, central_differences([&](const std::vector<double>& x) { return values.qdd(q, x, tau); }, qd), "dqdd_dqd");
-  check_relative(fd.dqdd_dtau, central_differences([&](const std::vector<double>& x) { return values.qdd(q, qd, x); }, tau), "dqdd_dtau");
+  check_relative(fd.dqdd_dq, central_differences([&](const std::vector<double>& x) { return values.qdd(x, qd, tau); }, q, kAngleStep), "dqdd_dq");
+  check_relative(fd.dqdd_dqd, central_differences([&](const std::vector<double>& x) { return values.qdd(q, x, tau); }, qd, kRateStep), "dqdd_dqd");
+  check_relative(fd.dqdd_dtau, central_differences([&](const std::vector<double>& x) { return values.qdd(q, qd, x); }, tau, kForceStep), "dqdd_dtau");
   // dqdd/dtau = H^-1: the product is the identity to round-off (scaled by H's condition).
   const MatrixXd H = to_matrix(id.H);
   const double condition = H.norm() * to_matrix(fd.dqdd_dtau).norm();
