@@ -2,7 +2,7 @@
 // against central differences of the value evaluation (`evaluate`'s own H, C qd, g, springs and
 // dampers: the recursions or the symbolic model on a tape), dqdd/dtau H = I, and the structure of
 // paper 1 Fig. 2's robot at rest: C(q, qd) qd is quadratic in qd, so dtau/dqd = 0 at qd = 0, and
-// without gravity dtau/dq = dg/dq = 0 at qd = qdd = 0.
+// without gravity dtau/dq = dg/dq = 0 at qd = qdd = 0; dtau/dqd = 2 C with the Christoffel form.
 #include "tests/dynamics/robot_files.hpp"
 
 #include "generator/cli/dynamics_derivatives.hpp"
@@ -152,5 +152,35 @@ TEST_CASE("paper 1 Fig. 2 at rest: no velocity or configuration partials without
     // With qdd != 0 the q-derivative is dH/dq qdd, not zero (H depends on q2 through c2;
     // dH/dq2 = 0 at q2 = 0).
     if (q2 != 0.0) CHECK(to_matrix(accelerated.dtau_dq).cwiseAbs().maxCoeff() > 0.1);
+  }
+}
+
+// With the Christoffel form c_ijk = c_ikj (paper 1 eq. 8) the velocity terms are
+// (C qd)_i = sum_jk c_ijk qd_j qd_k, so d(C qd)_i/dqd_m = 2 sum_k c_imk qd_k = 2 C_im: dtau/dqd is
+// exactly twice the Coriolis matrix for a Lagrangian chain without dampers (fixed base; free-
+// floating at zero momentum, whose reduced dynamics is the Lagrangian of H*). The symbolic C is
+// evaluated from its canonical form, the partials from the recursions.
+TEST_CASE("dtau/dqd is twice the Coriolis matrix on the paper 1 robots", "[derivatives]") {
+  for (const char* name : {"pd1991_fixed_2link", "pd1991_free_floating"}) {
+    INFO(name);
+    const RobotDescription robot = robot_named(name);
+    const SymbolicDynamics symbolic = derive_dynamics(robot);
+    const DynamicsDerivatives derivatives(robot);
+    const std::vector<double> q{0.9, -2.1}, qd{0.7, 1.3};
+    GiNaC::exmap at;
+    for (std::size_t i = 0; i < symbolic.coordinates.size(); ++i) {
+      const Coordinate& c = symbolic.coordinates[i];
+      at[c.c] = std::cos(q[i]);
+      at[c.s] = std::sin(q[i]);
+      at[c.q] = q[i];
+      at[c.qd] = qd[i];
+    }
+    for (const auto& s : robot.symbol_order) at[robot.symbols.at(s)] = robot.symbol_defaults.at(s);
+    const InverseDynamicsDerivatives id = derivatives.inverse(q, qd, {0.2, -0.5});
+    for (unsigned i = 0; i < 2; ++i)
+      for (unsigned m = 0; m < 2; ++m) {
+        const double C = GiNaC::ex_to<GiNaC::numeric>(symbolic.velocity.coriolis(i, m).subs(at).evalf()).to_double();
+        CHECK(std::abs(id.dtau_dqd[i][m] - 2 * C) <= 1e-12 * std::max(1.0, std::abs(C)));
+      }
   }
 }
