@@ -1,4 +1,5 @@
-// recoverdyn evaluate ROBOT.yaml --q ... --qd ... --json: numeric values of the model at one state.
+// recoverdyn evaluate ROBOT.yaml --q ... --qd ... [--derivatives [--qdd ...] [--tau ...]] --json: numeric
+// values of the model at one state (and its exact first partials).
 #include "generator/cli/cli_common.hpp"
 #include "generator/cli/dynamics_derivatives.hpp"
 #include "generator/description/description_reader.hpp"
