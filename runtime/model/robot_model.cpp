@@ -193,13 +193,17 @@ Matrix RobotModel::end_effectors_generalized_jacobian(const Vector& q) const {
     table_->end_effectors_generalized_jacobian(q.data(), J.data(), parameter_data());
     return J;
   }
-  // As generalized_jacobian's differences, for every point: w0 x (p_e + r) + d(p_e + r)/dq_k.
-  auto points = [&](const Vector& x) {
+  return differenced_generalized_jacobian(q, [&](const Vector& x) {
     Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> p = end_effectors(x);
     p.rowwise() += base_cm_from_system_cm(x).transpose();
     return p;
-  };
+  });
+}
+
+template <class Points>
+Matrix RobotModel::differenced_generalized_jacobian(const Vector& q, const Points& points) const {
   const auto p = points(q);
+  Matrix J = Matrix::Zero(3 * p.rows(), dof());
   for (int k = 0; k < dof(); ++k) {
     const double h = 1e-6 * (1.0 + std::abs(q[k]));
     Vector plus = q, minus = q, unit = Vector::Zero(dof());
@@ -209,7 +213,7 @@ Matrix RobotModel::end_effectors_generalized_jacobian(const Vector& q) const {
     const Eigen::Vector3d w0 = base_velocity(q, unit).angular;
     const Eigen::Vector3d omega = planar() ? Eigen::Vector3d(0, 0, w0[0]) : w0;
     const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> dp = (points(plus) - points(minus)) / (2 * h);
-    for (int e = 0; e < E; ++e)
+    for (Eigen::Index e = 0; e < p.rows(); ++e)
       J.block<3, 1>(3 * e, k) = omega.cross(Eigen::Vector3d(p.row(e).transpose())) + dp.row(e).transpose();
   }
   return J;
@@ -253,21 +257,9 @@ Matrix RobotModel::generalized_jacobian(const Vector& q) const {
     table_->generalized_jacobian(q.data(), J.data(), parameter_data());
     return J;
   }
-  // Base-frame components of d/dt [R0 (p + r)] = w0 x (p + r) + d(p + r)/dq qd, column by column
-  // (qd = unit vector k): w0 from the momentum map, d(p + r)/dq_k by a central difference.
-  auto point = [&](const Vector& x) { return Eigen::Vector3d(end_effector(x) + base_cm_from_system_cm(x)); };
-  const Eigen::Vector3d p = point(q);
-  for (int k = 0; k < dof(); ++k) {
-    const double h = 1e-6 * (1.0 + std::abs(q[k]));
-    Vector plus = q, minus = q, unit = Vector::Zero(dof());
-    plus[k] += h;
-    minus[k] -= h;
-    unit[k] = 1.0;
-    const Eigen::Vector3d w0 = base_velocity(q, unit).angular;
-    const Eigen::Vector3d omega = planar() ? Eigen::Vector3d(0, 0, w0[0]) : w0;
-    J.col(k) = omega.cross(p) + (point(plus) - point(minus)) / (2 * h);
-  }
-  return J;
+  return differenced_generalized_jacobian(q, [&](const Vector& x) {
+    return Eigen::Matrix<double, 1, 3, Eigen::RowMajor>((end_effector(x) + base_cm_from_system_cm(x)).transpose());
+  });
 }
 
 RobotModel::Momentum RobotModel::momentum(const Vector& q, const Vector& qd) const {

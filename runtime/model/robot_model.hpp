@@ -123,6 +123,12 @@ class RobotModel {
   Matrix generalized_jacobian(const Vector& q) const;
 
  private:
+  // The generalized Jacobians' fallback where the table lacks the kernel: base-frame components
+  // of d/dt [R0 (p_e + r)] = w0 x (p_e + r) + d(p_e + r)/dq qd for the rows p_e of points(q)
+  // (E x 3 with r added), column by column (qd = unit vector k): w0 from the momentum map,
+  // d(p_e + r)/dq_k by a central difference. 3 E x dof.
+  template <class Points>
+  Matrix differenced_generalized_jacobian(const Vector& q, const Points& points) const;
   // The parameter values as the kernels read them.
   const double* parameter_data() const { return parameter_values_.empty() ? nullptr : parameter_values_.data(); }
 
