@@ -62,7 +62,7 @@ fi
 md ""
 html "</ul>"
 
-# ------------------------------------------------------------------ a real arm (issue 8)
+# ------------------------------------------------------------------ a real arm
 # The UR5 of robots/ur5.urdf through the whole pipeline: `import` (URDF -> YAML, fixed and with the
 # free-floating overlay), `analyze` of the URDF itself and of the overlay (Markdown + JSON), a
 # check that the imported YAML gives the same report as the URDF, and the failure scenario
@@ -196,7 +196,7 @@ for scenario in "$repo"/robots/scenarios/*.yaml; do
   fi
 done
 
-# ------------------------------------------------------------------ paper 2 (issue 6)
+# ------------------------------------------------------------------ paper 2
 # Model-based motor PID gains (eqs. 36-39) next to the paper's (40), and the Example 2 motion as a
 # sequence of inertial frames (Fig. 16).
 md "## Paper 2: flexible-joint structure and controllers"

@@ -103,7 +103,7 @@ class RobotModel {
   };
   Momentum momentum(const Vector& q, const Vector& qd) const;
 
-  // ---- Flexible joints (paper 2) and attitude-controlled bases (eq. 27); added for issue 6.
+  // ---- Flexible joints (paper 2) and attitude-controlled bases (eq. 27).
   bool attitude_controlled() const { return table_->base == BaseKind::attitude_controlled; }
   // Motors on every joint: coordinates [base..., q (motor_count), theta_m (motor_count)].
   bool flexible() const { return table_->motor_count > 0 && table_->spring_force && table_->damping_force && table_->motor_input; }

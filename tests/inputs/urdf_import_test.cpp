@@ -1,4 +1,4 @@
-// URDF in (issue 8): the shipped UR5 URDF gives the H of its DH-table YAML; export -> import
+// URDF in: the shipped UR5 URDF gives the H of its DH-table YAML; export -> import
 // round trips give identical H symbolically; fixed joints merge by the parallel-axis theorem;
 // what recoverdyn cannot model is rejected with a DescriptionError.
 #include "generator/description/description_error.hpp"
