@@ -270,7 +270,7 @@ double tone_amplitude(const std::vector<double>& t, const std::vector<double>& x
 
 TEST_CASE("spacecraft attitude rate: Example 1 (PID 34) rings at the joint resonance, Example 2 (45) does not",
           "[flexible][simulation][resonance]") {
-  // Paper 2: "the spacecraft attitude rate shows no oscillation at the joint resonance
+  // Required: "the spacecraft attitude rate shows no oscillation at the joint resonance
   // (compare with Example 1)". Both runs over the whole 100 s manoeuvre (11 and more periods of the
   // joint modes) with the scenarios' stiff integrators.
   auto run_scenario = [](const std::string& name, double duration) {
