@@ -1,6 +1,7 @@
 #include "runtime/model/robot_model.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace recoverdyn::runtime {
@@ -139,6 +140,76 @@ std::optional<Vector> RobotModel::forward_dynamics(const Vector& q, const Vector
   if (llt.info() != Eigen::Success) return std::nullopt;
   qdd = llt.solve(tau - h);
   return qdd;
+}
+
+Vector RobotModel::inverse_dynamics_value(const Vector& q, const Vector& qd, const Vector& qdd) const {
+  Vector tau(dof());
+  if (table_->inverse_dynamics) {
+    table_->inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data(), parameter_data());
+    return tau;
+  }
+  Matrix H;
+  Vector h;
+  dynamics(q, qd, H, h);
+  return H * qdd + h;
+}
+
+template <class Function>
+Matrix RobotModel::central_differences(const Vector& x, const Function& f) {
+  const double step = std::cbrt(std::numeric_limits<double>::epsilon());
+  Matrix J;
+  for (Eigen::Index k = 0; k < x.size(); ++k) {
+    const double h = step * (1.0 + std::abs(x[k]));
+    Vector plus = x, minus = x;
+    plus[k] += h;
+    minus[k] -= h;
+    const Vector column = (f(plus) - f(minus)) / (2 * h);
+    if (k == 0) J.resize(column.size(), x.size());
+    J.col(k) = column;
+  }
+  return J;
+}
+
+InverseDynamicsDerivatives RobotModel::inverse_dynamics_derivatives(const Vector& q, const Vector& qd,
+                                                                    const Vector& qdd) const {
+  InverseDynamicsDerivatives d;
+  d.tau = inverse_dynamics_value(q, qd, qdd);
+  d.dtau_dq.resize(dof(), dof());
+  d.dtau_dqd.resize(dof(), dof());
+  if (table_->inverse_dynamics_derivatives) {
+    table_->inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), d.dtau_dq.data(), d.dtau_dqd.data(),
+                                         parameter_data());
+    return d;
+  }
+  d.dtau_dq = central_differences(q, [&](const Vector& x) { return inverse_dynamics_value(x, qd, qdd); });
+  d.dtau_dqd = central_differences(qd, [&](const Vector& x) { return inverse_dynamics_value(q, x, qdd); });
+  return d;
+}
+
+std::optional<ForwardDynamicsDerivatives> RobotModel::forward_dynamics_derivatives(const Vector& q, const Vector& qd,
+                                                                                   const Vector& tau) const {
+  std::optional<Vector> qdd = forward_dynamics(q, qd, tau);
+  if (!qdd) return std::nullopt;
+  ForwardDynamicsDerivatives d;
+  d.qdd = *qdd;
+  const int n = dof();
+  d.dqdd_dq.resize(n, n);
+  d.dqdd_dqd.resize(n, n);
+  d.dqdd_dtau.resize(n, n);
+  if (table_->forward_dynamics_derivatives) {
+    if (table_->forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), d.dqdd_dq.data(), d.dqdd_dqd.data(),
+                                             d.dqdd_dtau.data(), parameter_data()) != KernelStatus::ok)
+      return std::nullopt;
+    return d;
+  }
+  // Differentiating H qdd + h = tau at fixed tau: H dqdd/dx = -dtau/dx (x = q, qd) at qdd = FD.
+  const Eigen::LLT<Matrix> llt(mass_matrix(q));
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  const InverseDynamicsDerivatives at = inverse_dynamics_derivatives(q, qd, d.qdd);
+  d.dqdd_dq = -llt.solve(at.dtau_dq);
+  d.dqdd_dqd = -llt.solve(at.dtau_dqd);
+  d.dqdd_dtau = llt.solve(Matrix::Identity(n, n));
+  return d;
 }
 
 double RobotModel::kinetic_energy(const Vector& q, const Vector& qd) const {

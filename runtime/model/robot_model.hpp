@@ -24,6 +24,17 @@ struct BaseVelocity {
   Eigen::Vector3d linear = Eigen::Vector3d::Zero();   // base-CM velocity, base frame (planar: x, y)
 };
 
+// Exact first derivatives of the equations of motion (eq. 1) at one state; row-major dof x dof,
+// entry (i, k) = d(output_i)/d(input_k). dtau/dqdd = H (mass_matrix), dqdd/dtau = H^-1.
+struct InverseDynamicsDerivatives {
+  Vector tau;             // H qdd + C qd + joint_forces
+  Matrix dtau_dq, dtau_dqd;
+};
+struct ForwardDynamicsDerivatives {
+  Vector qdd;             // forward_dynamics
+  Matrix dqdd_dq, dqdd_dqd, dqdd_dtau;
+};
+
 class RobotModel {
  public:
   // Throws std::invalid_argument when a kernel the runtime cannot do without is missing.
@@ -69,6 +80,16 @@ class RobotModel {
   Vector nonlinear_effects(const Vector& q, const Vector& qd) const;
   // qdd = H^-1 (tau - b - g); nullopt when H is singular (not numerically positive definite).
   std::optional<Vector> forward_dynamics(const Vector& q, const Vector& qd, const Vector& tau) const;
+  // The partials of tau = H qdd + h and of qdd = H^-1 (tau - h): the emitted kernels when the
+  // table has them (has_dynamics_derivatives), else central differences of the value kernels
+  // (forward: through dtau/dq and dtau/dqd at qdd = forward_dynamics, dqdd/dq = -H^-1 dtau/dq,
+  // with one Cholesky factor of H). nullopt where forward_dynamics is singular.
+  InverseDynamicsDerivatives inverse_dynamics_derivatives(const Vector& q, const Vector& qd, const Vector& qdd) const;
+  std::optional<ForwardDynamicsDerivatives> forward_dynamics_derivatives(const Vector& q, const Vector& qd,
+                                                                         const Vector& tau) const;
+  bool has_dynamics_derivatives() const {
+    return table_->inverse_dynamics_derivatives != nullptr && table_->forward_dynamics_derivatives != nullptr;
+  }
   double kinetic_energy(const Vector& q, const Vector& qd) const;
   double potential_energy(const Vector& q) const;                 // 0 without gravity
 
@@ -129,6 +150,12 @@ class RobotModel {
   // d(p_e + r)/dq_k by a central difference. 3 E x dof.
   template <class Points>
   Matrix differenced_generalized_jacobian(const Vector& q, const Points& points) const;
+  // tau = H qdd + h: the inverse_dynamics kernel when the table has one.
+  Vector inverse_dynamics_value(const Vector& q, const Vector& qd, const Vector& qdd) const;
+  // The derivatives' fallback: column k = (f(x + h_k e_k) - f(x - h_k e_k)) / (2 h_k), the step
+  // h_k = eps^(1/3) (1 + |x_k|) balancing truncation against round-off per entry.
+  template <class Function>
+  static Matrix central_differences(const Vector& x, const Function& f);
   // The parameter values as the kernels read them.
   const double* parameter_data() const { return parameter_values_.empty() ? nullptr : parameter_values_.data(); }
 
