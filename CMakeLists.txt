@@ -79,7 +79,8 @@ recoverdyn_layer(dynamics    DIRS generator/dynamics    GENERATOR USES model des
 recoverdyn_layer(analysis    DIRS generator/analysis    GENERATOR USES dynamics description symbolic)
 recoverdyn_layer(codegen     DIRS generator/codegen     GENERATOR USES dynamics model description symbolic runtime)
 recoverdyn_layer(compile     DIRS generator/compile     GENERATOR USES codegen description support runtime)
-recoverdyn_layer(cli         DIRS generator/cli         GENERATOR EXCLUDE "generator/cli/main\\.cpp$"
+# The sweep's MPI and no-MPI halves are excluded here and one is added below (RECOVERDYN_WITH_MPI).
+recoverdyn_layer(cli         DIRS generator/cli         GENERATOR EXCLUDE "generator/cli/(main|sweep_mpi|sweep_mpi_off)\\.cpp$"
                  USES compile analysis codegen dynamics model description symbolic support robots runtime)
 recoverdyn_layer_check()
 
@@ -103,6 +104,16 @@ if(RECOVERDYN_WITH_GENERATOR)
   recoverdyn_embed_files(recoverdyn_compile embedded_runtime_headers
                          FILES runtime/model/kernel_table.hpp runtime/model/kernel_catalogue.def)
   target_link_libraries(recoverdyn_cli PUBLIC CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+  # `recoverdyn sweep` over MPI ranks (generator/cli/sweep_mpi.cpp): on where MPI is found.
+  find_package(MPI COMPONENTS CXX QUIET)
+  include(CMakeDependentOption)
+  cmake_dependent_option(RECOVERDYN_WITH_MPI "Distribute `recoverdyn sweep` over MPI ranks" ON "MPI_CXX_FOUND" OFF)
+  if(RECOVERDYN_WITH_MPI)
+    target_sources(recoverdyn_cli PRIVATE generator/cli/sweep_mpi.cpp)
+    target_link_libraries(recoverdyn_cli PUBLIC MPI::MPI_CXX)
+  else()
+    target_sources(recoverdyn_cli PRIVATE generator/cli/sweep_mpi_off.cpp)
+  endif()
 
   # Every generator layer at once, for tests, benchmarks and fuzz harnesses.
   add_library(recoverdyn_generator INTERFACE)

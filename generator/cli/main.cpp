@@ -2,6 +2,7 @@
 // for space manipulators. Each subcommand lives in its own *_command.cpp.
 #include "generator/cli/cli_common.hpp"
 #include "generator/cli/linearize_command.hpp"
+#include "generator/cli/sweep_command.hpp"
 #include "support/input_error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
   cli::register_export(app, run);
   cli::register_compile(app, run);
   cli::register_linearize(app, run);
+  cli::register_sweep(app, run);
+  cli::register_plot_sweep(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
