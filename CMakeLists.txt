@@ -177,6 +177,12 @@ if(RECOVERDYN_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# ---------------------------------------------------------------- Python module (docs/python.md)
+# RECOVERDYN_BUILD_PYTHON (python/CMakeLists.txt): on where python3-dev, NumPy and pybind11 are found.
+if(RECOVERDYN_WITH_GENERATOR)
+  add_subdirectory(python)
+endif()
+
 # ---------------------------------------------------------------- benchmarks (bench/README.md)
 include(CMakeDependentOption)
 cmake_dependent_option(RECOVERDYN_BUILD_BENCH "Build the benchmarks in bench/ (Google Benchmark)" ON

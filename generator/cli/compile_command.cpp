@@ -16,6 +16,7 @@ namespace {
 struct CompileOptions {
   std::vector<std::string> robots;
   bool quiet = false;
+  bool print_library = false;
 };
 
 int run_compile(const CompileOptions& o) {
@@ -28,7 +29,10 @@ int run_compile(const CompileOptions& o) {
           if (!o.quiet) std::cerr << line << "\n";
         });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!o.quiet)
+    // For programs that load the library themselves (the Python module): its path alone.
+    if (o.print_library)
+      std::cout << (cache.directory() / cache.key(robot) / ("lib" + std::string(table.name) + ".so")).string() << "\n";
+    else if (!o.quiet)
       std::cout << fmt::format("{}: {} ({} dof) {} in {:.2f} s; cache {}\n", robot, table.name, table.dof,
                                cached ? "found in the cache" : "compiled", seconds, cache.directory().string());
   }
@@ -65,6 +69,7 @@ void register_compile(CLI::App& app, CommandRunner& run) {
       "compile", "Generate and compile robots into the run-time cache ($RECOVERDYN_CACHE_DIR) for simulate");
   cmd->add_option("robots", o->robots, "robot descriptions (.yaml, .urdf, overlays)")->required();
   cmd->add_flag("-q,--quiet", o->quiet, "no progress or summary");
+  cmd->add_flag("--print-library", o->print_library, "print each robot's library path instead of the summary");
   cmd->callback([o, &run] { run = [o] { return run_compile(*o); }; });
 
   auto c = std::make_shared<CacheOptions>();
