@@ -187,12 +187,18 @@ std::string run_sweep_case(const SweepSpec& spec, ExactVerdicts& verdicts, std::
     row += "," + number_text(c.values[k].value);
     if (spec.inputs[k].kind == SweptInput::Kind::parameter) design.emplace_back(spec.inputs[k].key, c.values[k].exact);
   }
+  // The failure set: the case's, or the template's (the verdict needs no scenario: a case the
+  // scenario reader rejects still gets it).
+  std::vector<std::string> failed = c.failed;
+  const YAML::Node listed = static_cast<const YAML::Node&>(spec.scenario)["failed_joints"];
+  if (!spec.failed_swept && listed.IsDefined() && listed.IsSequence())
+    for (const auto& j : listed)
+      if (j.IsScalar()) failed.push_back(j.Scalar());
   std::vector<std::string> metrics;
-  std::string verdict, failed_text = joined(c.failed), error;
+  std::string verdict, failed_text = joined(failed), error;
   try {
+    verdict = verdicts.verdict(failed, design);
     runtime::Scenario scenario = spec.scenario_template->case_scenario(spec, c);
-    failed_text = joined(scenario.failed_joints);
-    verdict = verdicts.verdict(scenario.failed_joints, design);
     runtime::RobotModel model(*scenario.kernels);
     runtime::apply_parameters(scenario, model);
     std::unique_ptr<runtime::Controller> controller = runtime::make_controller(scenario, model);

@@ -119,7 +119,9 @@ int run_sweep(const SweepOptions& o) {
 
 void register_sweep(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<SweepOptions>();
-  CLI::App* cmd = app.add_subcommand("sweep", "Run every case of a sweep (docs/sweep_format.md) into OUT/cases.csv");
+  CLI::App* cmd = app.add_subcommand(
+      "sweep", std::string("Run every case of a sweep (docs/sweep_format.md) into OUT/cases.csv") +
+                   (mpi_built() ? " (built with MPI: mpirun -n K distributes the cases over K ranks)" : ""));
   cmd->add_option("spec", o->spec, "sweep file (robots/sweeps/*.yaml)")->required();
   cmd->add_option("-o,--output", o->output, "output folder (cases.csv, summary.json)")->required();
   cmd->add_option("--threads", o->threads, "worker threads (default: all cores; under MPI: 1 per rank)")

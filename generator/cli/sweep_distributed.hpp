@@ -21,6 +21,9 @@ struct SweepJob {
   bool quiet = false;
 };
 
+// True in a build with MPI (`recoverdyn sweep --help` says so).
+bool mpi_built();
+
 // True when this process was started by an MPI launcher (mpirun, srun with PMI/PMIx) and the
 // binary is built with MPI.
 bool distributed_launch();

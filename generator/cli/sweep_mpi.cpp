@@ -101,6 +101,8 @@ void work_for_rank0(const SweepSpec& spec, ExactVerdicts& verdicts, const SweepJ
 
 }  // namespace
 
+bool mpi_built() { return true; }
+
 bool distributed_launch() {
   return env("OMPI_COMM_WORLD_SIZE") || env("PMI_SIZE") || env("PMI_RANK") || env("PMIX_RANK");
 }

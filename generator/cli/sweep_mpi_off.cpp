@@ -3,6 +3,8 @@
 
 namespace recoverdyn::cli {
 
+bool mpi_built() { return false; }
+
 bool distributed_launch() { return false; }
 
 bool run_distributed_sweep(const SweepSpec&, ExactVerdicts&, const SweepJob&) { return false; }
