@@ -14,6 +14,8 @@ packages=(
   liburdfdom-dev                     # URDF import (generator/description/urdf_reader.cpp)
   libssl-dev                         # SHA-256 keys of the run-time robot cache (generator/compile)
   clang-14 libclang-rt-14-dev        # libFuzzer harnesses and sanitizer runtimes (fuzz/)
+  python3-dev pybind11-dev python3-numpy   # the Python module (python/, docs/python.md)
+  python3-pytest python3-yaml python3-matplotlib   # its tests and examples/python
 )
 if [[ "${RECOVERDYN_WITH_PEERS:-1}" == 1 ]]; then
   packages+=(libmujoco-dev libdart-dev liborocos-kdl-dev liburdfdom-dev)

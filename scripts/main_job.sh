@@ -235,6 +235,29 @@ if [ -f "$out/simulations/np2015_ex2_circle.csv" ] &&
   html "<p>Example 2 motion animation (Fig. 16), 100 frames:<br><img src=\"figures/np2015_ex2_frames_animation.svg\" width=\"800\"></p>"
 fi
 
+# ------------------------------------------------------------------ Python (docs/python.md)
+# examples/python/recovery_study.py through the module the build placed next to the binary
+# (build/python): a design-parameter sweep of the recovery margin |h_12| with batched kernels.
+python_dir="$(dirname "$bin")/python"
+python="${RECOVERDYN_PYTHON:-$( [ -x /usr/bin/python3 ] && echo /usr/bin/python3 || echo python3 )}"
+if [ -f "$python_dir/recoverdyn/__init__.py" ]; then
+  mkdir -p "$out/python"
+  echo "main_job: examples/python/recovery_study.py" >&2
+  md "## Python: a design sweep of the recovery margin"
+  md ""
+  if PYTHONPATH="$python_dir" RECOVERDYN_CLI="$bin" "$python" "$repo/examples/python/recovery_study.py" "$out/python" \
+       > "$out/python/recovery_study.log" 2>&1; then
+    md "[examples/python/recovery_study.py](python/recovery_study.log): l2 swept, H batched over q2 (\`robot.mass_matrix\`), the zero of h12 against \`analyze\`'s exact set ([CSV](python/recovery_margins.csv))"
+    md ""
+    md "![recovery margins](python/recovery_margins.png)"
+    html "<h2>Python: a design sweep of the recovery margin</h2><p><a href=\"python/recovery_study.log\">recovery_study.py</a> · <a href=\"python/recovery_margins.csv\">CSV</a><br><img src=\"python/recovery_margins.png\" width=\"800\"></p>"
+  else
+    md "- recovery_study.py failed, see [log](python/recovery_study.log)"
+    html "<h2>Python</h2><p>recovery_study.py failed, see <a href=\"python/recovery_study.log\">log</a></p>"
+  fi
+  md ""
+fi
+
 {
   echo "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>recoverdyn main job</title>"
   echo "<style>body{font-family:sans-serif;max-width:900px;margin:2em auto}img{border:1px solid #ddd}</style></head><body>"
