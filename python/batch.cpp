@@ -20,6 +20,9 @@ std::string shape_text(const py::array& a) {
 // Batches below this many rows per thread run on fewer threads: starting a thread costs tens
 // of microseconds, a kernel call well under one.
 constexpr py::ssize_t kRowsPerThread = 256;
+// Below this many states a call keeps the GIL: releasing and taking it back costs about as much
+// as a kernel call.
+constexpr py::ssize_t kRowsWithoutGil = 8;
 
 }  // namespace
 
@@ -71,13 +74,19 @@ int thread_count(const py::object& threads, py::ssize_t rows) {
     requested = threads.cast<long>();
     if (requested < 0) throw py::value_error(fmt::format("threads: expected 0 (every core) or more, got {}", requested));
   }
-  if (requested == 0) requested = std::max(1u, std::thread::hardware_concurrency());
+  // hardware_concurrency() reads /sys on every call (tens of microseconds): once per process.
+  static const long cores = std::max(1u, std::thread::hardware_concurrency());
+  if (requested == 0) requested = cores;
   const long useful = static_cast<long>(std::max<py::ssize_t>(1, rows / kRowsPerThread));
   return static_cast<int>(std::min(requested, useful));
 }
 
 void parallel_rows(py::ssize_t rows, int threads, const std::function<void(py::ssize_t, py::ssize_t)>& body) {
   if (rows == 0) return;
+  if (rows < kRowsWithoutGil) {  // a few states: releasing the GIL would cost more than they do
+    body(0, rows);
+    return;
+  }
   if (threads <= 1) {
     py::gil_scoped_release release;
     body(0, rows);

@@ -1,7 +1,9 @@
 // recoverdyn._core._native_seconds: the C++ reference times of bench/python_kernels.py, in the
-// same process as the Python calls: `kernel` over the rows of q (and qd, qdd) on one thread,
-// through the raw kernel table (the generated function, preallocated output) and through
-// RobotModel (what the module calls per state). Seconds for the whole batch, best of `repeat`.
+// same process as the Python calls: `kernel` over the rows of q (and qd, qdd) on one thread.
+// mode "table": the generated function through the raw KernelTable into one reused output;
+// "batch": the same into an N-state output array (allocated once, as a C++ batch would);
+// "model": through RobotModel (what the module calls per state). Seconds for the whole batch,
+// best of `repeat`.
 #include "python/robot.hpp"
 
 #include <pybind11/numpy.h>
@@ -31,7 +33,7 @@ double best_seconds(int repeat, const Body& body) {
 void bind_bench(py::module_& m) {
   m.def(
       "_native_seconds",
-      [](const Robot& robot, const std::string& kernel, bool through_model,
+      [](const Robot& robot, const std::string& kernel, const std::string& mode,
          py::array_t<double, py::array::c_style | py::array::forcecast> states, int repeat) {
         const runtime::RobotModel& model = *robot.model;
         const runtime::KernelTable& table = model.table();
@@ -40,14 +42,17 @@ void bind_bench(py::module_& m) {
         if (states.ndim() != 2 || states.shape(1) != 3 * n) throw py::value_error("states: expected (N, 3 dof)");
         const double* x = states.data();
         const double* p = model.parameter_values().empty() ? nullptr : model.parameter_values().data();
-        std::vector<double> out(static_cast<std::size_t>(n * n));
+        if (mode != "table" && mode != "batch" && mode != "model") throw py::value_error("mode: table, batch or model");
+        const bool through_model = mode == "model";
+        const py::ssize_t stride = mode == "batch" ? (kernel == "mass_matrix" ? n * n : n) : 0;
+        std::vector<double> out(static_cast<std::size_t>(n * n + stride * rows));
         runtime::Vector q(n), qd(n), qdd(n);
         volatile double sink = 0;
         py::gil_scoped_release release;
         if (kernel == "mass_matrix") {
           if (!through_model)
             return best_seconds(repeat, [&] {
-              for (py::ssize_t r = 0; r < rows; ++r) table.mass_matrix(x + 3 * n * r, out.data(), p);
+              for (py::ssize_t r = 0; r < rows; ++r) table.mass_matrix(x + 3 * n * r, out.data() + stride * r, p);
               sink = sink + out[0];
             });
           return best_seconds(repeat, [&] {
@@ -61,7 +66,7 @@ void bind_bench(py::module_& m) {
           if (!through_model)
             return best_seconds(repeat, [&] {
               for (py::ssize_t r = 0; r < rows; ++r)
-                table.inverse_dynamics(x + 3 * n * r, x + 3 * n * r + n, x + 3 * n * r + 2 * n, out.data(), p);
+                table.inverse_dynamics(x + 3 * n * r, x + 3 * n * r + n, x + 3 * n * r + 2 * n, out.data() + stride * r, p);
               sink = sink + out[0];
             });
           return best_seconds(repeat, [&] {
@@ -76,7 +81,7 @@ void bind_bench(py::module_& m) {
         }
         throw py::value_error("kernel: mass_matrix or inverse_dynamics (with the table's kernel)");
       },
-      py::arg("robot"), py::arg("kernel"), py::arg("through_model"), py::arg("states"), py::arg("repeat") = 3);
+      py::arg("robot"), py::arg("kernel"), py::arg("mode"), py::arg("states"), py::arg("repeat") = 3);
 }
 
 }  // namespace recoverdyn::python

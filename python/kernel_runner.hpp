@@ -39,11 +39,36 @@ inline std::string at_row(const State& s) { return s.batched ? fmt::format(" at 
 
 using Shape = std::vector<py::ssize_t>;
 
+// threads= and out= of a call (a multi-output kernel passes threads alone).
+struct CallOptions {
+  CallOptions(py::object threads_) : threads(std::move(threads_)) {}  // NOLINT: implicit on purpose
+  CallOptions(py::object threads_, py::object out_) : threads(std::move(threads_)), out(std::move(out_)) {}
+  py::object threads;
+  py::object out = py::none();
+};
+
+// out=: the caller's array when it is a writeable C-contiguous float64 array of `shape`.
+inline py::array_t<double> output_argument(const py::object& out, const Shape& shape) {
+  auto text = [](const std::vector<py::ssize_t>& dims) {
+    std::string t = "(";
+    for (std::size_t d = 0; d < dims.size(); ++d) t += (d ? ", " : "") + std::to_string(dims[d]);
+    return t + (dims.size() == 1 ? ",)" : ")");
+  };
+  if (!py::isinstance<py::array>(out))
+    throw py::value_error(fmt::format("out: expected a float64 array of shape {}", text(shape)));
+  py::array a = py::reinterpret_borrow<py::array>(out);
+  const std::vector<py::ssize_t> dims(a.shape(), a.shape() + a.ndim());
+  if (!a.dtype().is(py::dtype::of<double>()) || !(a.flags() & py::array::c_style) || !a.writeable() || dims != shape)
+    throw py::value_error(fmt::format("out: expected a writeable C-contiguous float64 array of shape {}, got dtype {} shape {}",
+                                      text(shape), std::string(py::str(a.dtype())), text(dims)));
+  return py::reinterpret_borrow<py::array_t<double>>(out);
+}
+
 // Runs `kernel(model, state)` over every state of the arguments and returns its outputs
 // (one array, or a tuple when there are several; a float for a scalar of one state).
 template <class Kernel>
 py::object run(const Robot& robot, std::initializer_list<std::pair<const char*, py::handle>> inputs,
-               const std::vector<Shape>& shapes, const py::object& threads, const Kernel& kernel) {
+               const std::vector<Shape>& shapes, const CallOptions& options, const Kernel& kernel) {
   const int n = robot.model->dof();
   std::vector<StateArgument> args;
   std::vector<const char*> names;
@@ -58,13 +83,19 @@ py::object run(const Robot& robot, std::initializer_list<std::pair<const char*, 
   std::vector<double*> data;
   std::vector<py::ssize_t> sizes;
   for (const Shape& shape : shapes) {
-    outputs.push_back(result_array(batched, rows, shape));
+    if (!options.out.is_none() && shapes.size() == 1) {
+      Shape full = shape;
+      if (batched) full.insert(full.begin(), rows);
+      outputs.push_back(output_argument(options.out, full));
+    } else {
+      outputs.push_back(result_array(batched, rows, shape));
+    }
     data.push_back(outputs.back().mutable_data());
     py::ssize_t size = 1;
     for (py::ssize_t d : shape) size *= d;
     sizes.push_back(size);
   }
-  const int count = thread_count(threads, rows);
+  const int count = thread_count(options.threads, rows);
   std::shared_lock<std::shared_mutex> lock(robot.mutex);
   const RobotModel& model = *robot.model;
   parallel_rows(rows, count, [&](py::ssize_t first, py::ssize_t last) {
@@ -78,7 +109,7 @@ py::object run(const Robot& robot, std::initializer_list<std::pair<const char*, 
       kernel(model, s);
     }
   });
-  if (shapes.size() == 1 && shapes[0].empty() && !batched) return py::float_(*data[0]);
+  if (shapes.size() == 1 && shapes[0].empty() && !batched && options.out.is_none()) return py::float_(*data[0]);
   if (outputs.size() == 1) return std::move(outputs[0]);
   py::tuple result(outputs.size());
   for (std::size_t j = 0; j < outputs.size(); ++j) result[j] = std::move(outputs[j]);

@@ -158,3 +158,23 @@ def test_parameter_and_load_errors():
         robot.parameters["l2"] = float("nan")
     with pytest.raises(ValueError, match="no built-in robot of that name"):
         recoverdyn.load("no_such_robot")
+
+
+def test_out_writes_into_a_preallocated_array():
+    robot = recoverdyn.load("iiwa7_fixed")
+    q, qd, x = states(robot, 50)
+    H = np.empty((50, 7, 7))
+    assert robot.mass_matrix(q, out=H) is H
+    assert np.array_equal(H, robot.mass_matrix(q))
+    tau = np.empty((50, 7))
+    robot.inverse_dynamics(q, qd, x, out=tau, threads=2)
+    assert np.array_equal(tau, robot.inverse_dynamics(q, qd, x))
+    energy = np.empty(50)
+    robot.kinetic_energy(q, qd, out=energy)
+    assert np.array_equal(energy, robot.kinetic_energy(q, qd))
+    with pytest.raises(ValueError) as error:
+        robot.mass_matrix(q, out=np.empty((50, 7, 7), dtype=np.float32))
+    assert str(error.value) == ("out: expected a writeable C-contiguous float64 array of shape (50, 7, 7), "
+                                "got dtype float32 shape (50, 7, 7)")
+    with pytest.raises(ValueError, match=r"out: expected a writeable C-contiguous float64 array of shape \(7, 7\)"):
+        robot.mass_matrix(q[0], out=np.empty((7, 7))[:, ::-1])
