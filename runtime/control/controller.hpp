@@ -3,6 +3,7 @@
 // simulator then forces tau_i = 0 on every failed joint, whatever a controller returns.
 #pragma once
 
+#include "runtime/control/control_jacobian.hpp"
 #include "runtime/model/robot_model.hpp"
 
 #include <memory>
@@ -23,6 +24,11 @@ class Controller {
   virtual std::string description() const = 0;
   // tau has the robot's dof entries on return (those of failed joints are ignored).
   virtual ControlResult compute(double t, const Vector& q, const Vector& qd, Vector& tau) const = 0;
+  // The law's partials at (t, q, qd, z) (control_jacobian.hpp; z empty without controller
+  // states). Default: central differences of the law; laws override it with exact partials.
+  virtual ControlResult jacobian(double t, const Vector& q, const Vector& qd, const Vector& z, ControlJacobian& J) const;
+  // True when jacobian() is exact (not differenced).
+  virtual bool exact_jacobian() const { return false; }
 };
 
 // tau = 0: the arm drifts passively.
@@ -34,6 +40,11 @@ class ZeroTorqueController : public Controller {
     tau = Vector::Zero(dof_);
     return ControlResult::success();
   }
+  ControlResult jacobian(double, const Vector&, const Vector&, const Vector&, ControlJacobian& J) const override {
+    J.reset(dof_, 0);
+    return ControlResult::success();
+  }
+  bool exact_jacobian() const override { return true; }
 
  private:
   int dof_;

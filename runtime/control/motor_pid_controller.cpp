@@ -57,6 +57,32 @@ void MotorPidController::state_derivative(double t, const Vector& q, const Vecto
   if (gains_.reaction_wheel) dz[motors_] = gains_.reaction_wheel->set_point - q[0];
 }
 
+ControlResult MotorPidController::jacobian(double t, const Vector&, const Vector&, const Vector&, ControlJacobian& J) const {
+  J.reset(model_.dof(), state_size());
+  LinkReferenceSample ref;
+  ControlResult status = reference_->sample(t, Vector(), ref);
+  if (!status.ok) return status;
+  // tau = N tau_m: column first_motor_ + k of dtau/dq is -Kp_k N e_k, and so on.
+  Vector motor_rate(motors_);
+  for (int k = 0; k < motors_; ++k) {
+    J.dtau_dq.col(first_motor_ + k) = -gains_.kp[k] * input_.col(k);
+    J.dtau_dqd.col(first_motor_ + k) = -gains_.kd[k] * input_.col(k);
+    J.dtau_dz.col(k) = gains_.ki[k] * input_.col(k);
+    motor_rate[k] = gains_.kp[k] * ref.qd[k] + gains_.kd[k] * ref.qdd[k];
+    J.dzdot_dq(k, first_motor_ + k) = -1.0;
+    J.dzdot_dt[k] = ref.qd[k];
+  }
+  J.dtau_dt = input_ * motor_rate;
+  if (gains_.reaction_wheel) {
+    const ReactionWheelGains& w = *gains_.reaction_wheel;
+    J.dtau_dq(0, 0) -= w.kp;
+    J.dtau_dqd(0, 0) -= w.kd;
+    J.dtau_dz(0, motors_) += w.ki;
+    J.dzdot_dq(motors_, 0) = -1.0;
+  }
+  return ControlResult::success();
+}
+
 std::vector<std::string> MotorPidController::output_columns() const {
   std::vector<std::string> c;
   for (int k = 0; k < motors_; ++k) c.push_back(model_.coordinate_names()[model_.first_link_coordinate() + k] + "_des");

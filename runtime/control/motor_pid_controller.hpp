@@ -37,6 +37,10 @@ class MotorPidController : public StatefulController {
   Vector initial_state(const Vector& q0, const Vector& qd0) const override;
   ControlResult compute_with_state(double t, const Vector& q, const Vector& qd, const Vector& z, Vector& tau) const override;
   void state_derivative(double t, const Vector& q, const Vector& qd, const Vector& z, Vector& dz) const override;
+  // Exact: (34) and (41b) are linear in (q, qd, z); in t only through the reference, so
+  // d tau_m/dt = Kp qd_d + Kd qdd_d and, for the integral states (zdot = e_m), d zdot/dt = qd_d.
+  ControlResult jacobian(double t, const Vector& q, const Vector& qd, const Vector& z, ControlJacobian& J) const override;
+  bool exact_jacobian() const override { return true; }
   std::vector<std::string> output_columns() const override;
   std::vector<double> outputs(double t, const Vector& q, const Vector& qd, const Vector& z) const override;
 

@@ -24,4 +24,13 @@ ControlResult PdController::compute(double, const Vector& q, const Vector& qd, V
   return ControlResult::success();
 }
 
+ControlResult PdController::jacobian(double, const Vector&, const Vector&, const Vector&, ControlJacobian& J) const {
+  J.reset(model_.dof(), 0);
+  for (const PdTerm& t : terms_) {
+    J.dtau_dq(t.torque_joint, t.error_coordinate) -= t.sign * t.kp;
+    J.dtau_dqd(t.torque_joint, t.error_coordinate) -= t.sign * t.kd;
+  }
+  return ControlResult::success();
+}
+
 }  // namespace recoverdyn::runtime

@@ -31,6 +31,9 @@ class PdController : public Controller {
   PdController(const RobotModel& model, std::vector<PdTerm> terms);
   std::string description() const override;
   ControlResult compute(double t, const Vector& q, const Vector& qd, Vector& tau) const override;
+  // Exact: each term adds -sign kp and -sign kd to its torque row at its error coordinate.
+  ControlResult jacobian(double t, const Vector& q, const Vector& qd, const Vector& z, ControlJacobian& J) const override;
+  bool exact_jacobian() const override { return true; }
   const std::vector<PdTerm>& terms() const { return terms_; }
 
  private:

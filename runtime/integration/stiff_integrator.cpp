@@ -29,6 +29,10 @@ std::string to_string(StiffMethod method) {
   return "?";
 }
 
+std::string to_string(StiffJacobian jacobian) {
+  return jacobian == StiffJacobian::analytic ? "analytic" : "finite_difference";
+}
+
 namespace {
 
 // Hairer & Wanner's RODAS (Solving ODEs II, Sec. IV.7; rodas.f) as odeint tabulates it, with the
@@ -52,8 +56,12 @@ IntegrationStalled stalled(double t, std::size_t evaluations, const std::string&
 }
 
 StiffStatistics integrate_rosenbrock(const OdeRhs& rhs, OdeState& x, const std::vector<double>& times,
-                                     const StiffIntegratorSettings& settings, const OdeObserver& observe) {
+                                     const StiffIntegratorSettings& settings, const OdeObserver& observe,
+                                     const OdeJacobian& exact) {
   StiffStatistics stats;
+  stats.analytic_jacobian = static_cast<bool>(exact);
+  std::vector<double> dfdx;
+  OdeState dfdt_exact;
   const std::size_t n = x.size();
   std::size_t since_sample = 0;
   OdeState in(n), out(n);
@@ -68,6 +76,14 @@ StiffStatistics integrate_rosenbrock(const OdeRhs& rhs, OdeState& x, const std::
   const double jacobian_step = 6e-6;
   auto jacobian = [&](const UblasVector& state, UblasMatrix& J, const double& t, UblasVector& dfdt) {
     ++stats.jacobian_evaluations;
+    if (exact) {
+      std::copy(state.begin(), state.end(), in.begin());
+      exact(in, t, dfdx, dfdt_exact);
+      for (std::size_t r = 0; r < n; ++r)
+        for (std::size_t k = 0; k < n; ++k) J(r, k) = dfdx[r * n + k];
+      std::copy(dfdt_exact.begin(), dfdt_exact.end(), dfdt.begin());
+      return;
+    }
     UblasVector probe = state, plus(n), minus(n);
     for (std::size_t k = 0; k < n; ++k) {
       const double h = jacobian_step * std::max(std::abs(state[k]), 1e-2);
@@ -108,6 +124,9 @@ StiffStatistics integrate_rosenbrock(const OdeRhs& rhs, OdeState& x, const std::
 
 struct CvodeRun {
   const OdeRhs* rhs = nullptr;
+  const OdeJacobian* jacobian = nullptr;  // the caller's exact Jacobian, if used
+  std::vector<double> dfdx;
+  OdeState dfdt;
   const StiffIntegratorSettings* settings = nullptr;
   OdeState in, out;
   std::size_t evaluations = 0, since_sample = 0;
@@ -128,6 +147,25 @@ int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   } catch (...) {
     run.failure = std::current_exception();
     return -1;  // unrecoverable: CVode returns CV_RHSFUNC_FAIL
+  }
+}
+
+// CVLsJacFn: the caller's df/dx into CVODE's dense (column-major) matrix.
+int cvode_jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* user_data, N_Vector, N_Vector, N_Vector) {
+  auto& run = *static_cast<CvodeRun*>(user_data);
+  try {
+    const std::size_t n = run.in.size();
+    const sunrealtype* yv = N_VGetArrayPointer(y);
+    std::copy(yv, yv + n, run.in.begin());
+    (*run.jacobian)(run.in, t, run.dfdx, run.dfdt);
+    for (std::size_t k = 0; k < n; ++k) {
+      sunrealtype* column = SUNDenseMatrix_Column(J, static_cast<sunindextype>(k));
+      for (std::size_t r = 0; r < n; ++r) column[r] = run.dfdx[r * n + k];
+    }
+    return 0;
+  } catch (...) {
+    run.failure = std::current_exception();
+    return -1;  // unrecoverable: CVode returns CV_LSETUP_FAIL
   }
 }
 
@@ -155,10 +193,12 @@ void check(int flag, const char* call) {
 }
 
 StiffStatistics integrate_cvode(const OdeRhs& rhs, OdeState& x, const std::vector<double>& times,
-                                const StiffIntegratorSettings& settings, const OdeObserver& observe) {
+                                const StiffIntegratorSettings& settings, const OdeObserver& observe,
+                                const OdeJacobian& exact) {
   const auto n = static_cast<sunindextype>(x.size());
   CvodeRun run;
   run.rhs = &rhs;
+  if (exact) run.jacobian = &exact;
   run.settings = &settings;
   run.in.resize(x.size());
   run.out.resize(x.size());
@@ -177,12 +217,14 @@ StiffStatistics integrate_cvode(const OdeRhs& rhs, OdeState& x, const std::vecto
   h.solver = SUNLinSol_Dense(h.y, h.matrix, h.context);
   if (!h.matrix || !h.solver) throw std::runtime_error("CVODE: dense matrix / linear solver creation failed");
   check(CVodeSetLinearSolver(h.memory, h.solver, h.matrix), "CVodeSetLinearSolver");
+  if (run.jacobian) check(CVodeSetJacFn(h.memory, cvode_jacobian), "CVodeSetJacFn");
   check(CVodeSetMaxNumSteps(h.memory, -1), "CVodeSetMaxNumSteps");  // no limit; the evaluation guard stops runaways
   check(CVodeSetInitStep(h.memory, settings.initial_step), "CVodeSetInitStep");
   if (settings.max_step > 0) check(CVodeSetMaxStep(h.memory, settings.max_step), "CVodeSetMaxStep");
   check(CVodeSetStopTime(h.memory, times.back()), "CVodeSetStopTime");  // never evaluate past the end
 
   StiffStatistics stats;
+  stats.analytic_jacobian = run.jacobian != nullptr;
   auto collect = [&] {
     long steps = 0, rhs_evals = 0, lin_rhs_evals = 0, jacobians = 0, error_fails = 0, convergence_fails = 0;
     CVodeGetNumSteps(h.memory, &steps);
@@ -222,15 +264,18 @@ StiffStatistics integrate_cvode(const OdeRhs& rhs, OdeState& x, const std::vecto
 }  // namespace
 
 StiffStatistics integrate_sampled_stiff(const OdeRhs& rhs, OdeState& x, const std::vector<double>& times,
-                                        const StiffIntegratorSettings& settings, const OdeObserver& observe) {
+                                        const StiffIntegratorSettings& settings, const OdeObserver& observe,
+                                        const OdeJacobian& jacobian) {
+  const OdeJacobian none;
+  const OdeJacobian& exact = settings.jacobian == StiffJacobian::analytic ? jacobian : none;
   if (times.empty()) return {};
   if (times.size() == 1) {
     observe(x, times.front());
     return {};
   }
   switch (settings.method) {
-    case StiffMethod::rosenbrock4: return integrate_rosenbrock(rhs, x, times, settings, observe);
-    case StiffMethod::cvode_bdf: return integrate_cvode(rhs, x, times, settings, observe);
+    case StiffMethod::rosenbrock4: return integrate_rosenbrock(rhs, x, times, settings, observe, exact);
+    case StiffMethod::cvode_bdf: return integrate_cvode(rhs, x, times, settings, observe, exact);
   }
   return {};
 }

@@ -174,7 +174,7 @@ void Reader::read_initial(const YAML::Node& node) {
 }
 
 void Reader::read_integrator(const YAML::Node& node) {
-  check_keys(node, "integrator", {"method", "abs_tol", "rel_tol", "max_step", "initial_step", "step"});
+  check_keys(node, "integrator", {"method", "abs_tol", "rel_tol", "max_step", "initial_step", "step", "jacobian"});
   IntegratorSettings& st = s_.setup.integrator;
   if (node["method"].IsDefined()) {
     const std::string m = text(node["method"], "integrator.method");
@@ -187,9 +187,15 @@ void Reader::read_integrator(const YAML::Node& node) {
     else fail(node["method"], "integrator.method", "unknown method '" + m + "' (expected dopri5, rk4, rosenbrock4 or cvode_bdf)");
   }
   if (s_.setup.stiff.enabled) {
-    // Stiff closed loops (paper 2): RODAS through odeint's rosenbrock4 (finite-difference
-    // Jacobian) or SUNDIALS CVODE BDF (dense direct solver).
+    // Stiff closed loops (paper 2): RODAS through odeint's rosenbrock4 or SUNDIALS CVODE BDF
+    // (dense direct solver), with the exact closed-loop Jacobian or finite differences.
     StiffIntegratorSettings& stiff = s_.setup.stiff;
+    if (node["jacobian"].IsDefined()) {
+      const std::string j = text(node["jacobian"], "integrator.jacobian");
+      if (j == "analytic") stiff.jacobian = StiffJacobian::analytic;
+      else if (j == "finite_difference") stiff.jacobian = StiffJacobian::finite_difference;
+      else fail(node["jacobian"], "integrator.jacobian", "unknown Jacobian '" + j + "' (expected analytic or finite_difference)");
+    }
     if (node["step"].IsDefined()) fail(node["step"], "integrator.step", "a fixed step belongs to method: rk4");
     if (node["abs_tol"].IsDefined()) stiff.abs_tol = positive(node["abs_tol"], "integrator.abs_tol");
     if (node["rel_tol"].IsDefined()) stiff.rel_tol = non_negative(node["rel_tol"], "integrator.rel_tol");
@@ -197,6 +203,8 @@ void Reader::read_integrator(const YAML::Node& node) {
     if (node["initial_step"].IsDefined()) stiff.initial_step = positive(node["initial_step"], "integrator.initial_step");
     return;
   }
+  if (node["jacobian"].IsDefined())
+    fail(node["jacobian"], "integrator.jacobian", "a Jacobian belongs to the stiff methods (rosenbrock4, cvode_bdf)");
   if (node["abs_tol"].IsDefined()) st.abs_tol = positive(node["abs_tol"], "integrator.abs_tol");
   if (node["rel_tol"].IsDefined()) st.rel_tol = non_negative(node["rel_tol"], "integrator.rel_tol");
   if (node["max_step"].IsDefined()) st.max_step = positive(node["max_step"], "integrator.max_step");

@@ -1,6 +1,7 @@
 #include "runtime/simulation/simulator.hpp"
 
 #include "runtime/setup_error.hpp"
+#include "runtime/simulation/simulation_stop.hpp"
 
 #include <fmt/format.h>
 
@@ -13,11 +14,6 @@
 namespace recoverdyn::runtime {
 
 namespace {
-
-// Thrown from inside the integration to end the run early; the samples so far are kept.
-struct SimulationStop {
-  std::string reason;
-};
 
 Eigen::Matrix3d planar_rotation(double theta) {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
@@ -294,6 +290,10 @@ void Simulator::closed_loop_derivative(const OdeState& x, OdeState& dxdt, double
   }
 }
 
+Vector Simulator::controller_state(const OdeState& x) const {
+  return Eigen::Map<const Vector>(x.data() + controller_offset(), controller_states_);
+}
+
 OdeState Simulator::initial_state() const {
   const int n = model_.dof();
   OdeState x(state_size(), 0.0);
@@ -335,11 +335,19 @@ SimulationResult Simulator::run(const ProgressCallback& progress) const {
       ~Clock() { seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
     } clock{start, result.wall_seconds};
     if (setup_.stiff.enabled) {
-      StiffStatistics stats = integrate_sampled_stiff(rhs, x, times, setup_.stiff, observe);
+      // The exact closed-loop Jacobian (closed_loop_jacobian.cpp) unless the scenario asks for
+      // finite differences.
+      Matrix J;
+      auto exact = [&](const OdeState& s, double t, std::vector<double>& dfdx, OdeState& dfdt) {
+        jacobian(s, t, J, dfdt);
+        dfdx.assign(J.data(), J.data() + J.size());  // row-major
+      };
+      StiffStatistics stats = integrate_sampled_stiff(rhs, x, times, setup_.stiff, observe, exact);
       result.rhs_evaluations = stats.rhs_evaluations;
       result.jacobian_evaluations = stats.jacobian_evaluations;
       result.steps = stats.steps;
       result.rejected_steps = stats.rejected_steps;
+      result.analytic_jacobian = stats.analytic_jacobian;
     } else {
       IntegratorSettings settings = setup_.integrator;
       result.rhs_evaluations = integrate_sampled(rhs, x, times, settings, observe, &result.steps);
@@ -351,6 +359,7 @@ SimulationResult Simulator::run(const ProgressCallback& progress) const {
     result.completed = false;
     result.stop_reason = stall.what();
   }
+  result.final_state = x;
   return result;
 }
 

@@ -41,7 +41,7 @@ struct SimulationSetup {
   IntegratorSettings integrator;
   // Rate (1/s) at which a quaternion's norm error decays (constraint stabilisation).
   double quaternion_stabilization = 1.0;
-  // Issue 6: a stiff method (rosenbrock4 or CVODE BDF) instead of `integrator` when stiff.enabled.
+  // A stiff method (rosenbrock4 or CVODE BDF) instead of `integrator` when stiff.enabled.
   StiffIntegratorSettings stiff;
 };
 
@@ -51,10 +51,12 @@ struct SimulationResult {
   bool completed = true;
   std::string stop_reason;  // why the run ended early (controller singular, H singular, ...)
   std::size_t rhs_evaluations = 0;
-  std::size_t jacobian_evaluations = 0;  // rosenbrock4: step attempts (finite-difference Jacobians); CVODE: DQ Jacobians
+  std::size_t jacobian_evaluations = 0;  // rosenbrock4: step attempts; CVODE: Jacobian updates
+  bool analytic_jacobian = false;        // stiff methods: the exact closed-loop Jacobian was used
   std::size_t steps = 0;                 // accepted integrator steps
   std::size_t rejected_steps = 0;        // stiff methods: failed step attempts
   double wall_seconds = 0;               // integration wall time (for reports, never asserted)
+  std::vector<double> final_state;       // the ODE state reached (closed_loop_derivative's layout)
   // Column index by name; throws std::out_of_range when absent.
   std::size_t column(const std::string& name) const;
   bool has_column(const std::string& name) const;
@@ -75,12 +77,19 @@ class Simulator {
   // Joint torques actually applied at a state: the controller's, with tau_i = 0 for failed
   // joints. Returns the controller's status.
   ControlResult applied_torque(double t, const Vector& q, const Vector& qd, Vector& tau) const;
+  // The same with the controller's states z (empty for a law without states).
+  ControlResult applied_torque(double t, const Vector& q, const Vector& qd, const Vector& z, Vector& tau) const;
 
-  // The closed-loop ODE the run integrates (issue 6 numerics: Jacobian spectra and stiff-solver
+  // The closed-loop ODE the run integrates (numerics: Jacobian spectra and stiff-solver
   // diagnostics): its initial state, and its right-hand side (throws std::runtime_error where the
   // run would stop: controller singular, H singular).
   OdeState initial_state() const;
   void closed_loop_derivative(const OdeState& x, OdeState& dxdt, double t) const;
+  // Its exact Jacobian df/dx (state_size square) and df/dt (closed_loop_jacobian.cpp: the robot's
+  // partials and the controller's by the chain rule); throws std::runtime_error as above.
+  void closed_loop_jacobian(const OdeState& x, double t, Matrix& J, OdeState& dfdt) const;
+  // The controller's states z in an ODE state (empty for a law without states).
+  Vector controller_state(const OdeState& x) const;
 
  private:
   enum class Attitude { none, planar_angle, quaternion };
@@ -90,16 +99,16 @@ class Simulator {
   Attitude attitude_ = Attitude::none;
   int attitude_size_ = 0;
   int planar_floating_x_ = -1, planar_floating_y_ = -1, planar_floating_theta_ = -1;
-  // Issue 6: controller states (after the work integral) and flexible-joint / attitude-controlled
+  // Controller states (after the work integral) and flexible-joint / attitude-controlled
   // outputs.
   const StatefulController* stateful_ = nullptr;
   int controller_states_ = 0;
   int attitude_coordinate_ = -1;  // attitude-controlled base: index of theta0
   std::size_t controller_offset() const { return static_cast<std::size_t>(2 * model_.dof() + attitude_size_ + 1); }
-  ControlResult applied_torque(double t, const Vector& q, const Vector& qd, const Vector& z, Vector& tau) const;
 
   std::size_t state_size() const;
   void derivative(const OdeState& x, OdeState& dxdt, double t) const;
+  void jacobian(const OdeState& x, double t, Matrix& J, OdeState& dfdt) const;
   std::vector<double> sample(const OdeState& x, double t, double energy0) const;
 };
 

@@ -90,3 +90,35 @@ TEST_CASE("CLI: bad derivative and linearize options exit 2 with field: reason",
     CHECK_THAT(r.err, Catch::Contains(message));
   }
 }
+
+TEST_CASE("CLI: linearize SCENARIO --at T adds the closed loop and analyze's verdict", "[derivatives][cli][linearize]") {
+  const std::string scenario = "'" + std::string(RECOVERDYN_SOURCE_DIR) + "/robots/scenarios/pd1991_fig2_recovery.yaml'";
+  const Run r = run_cli("linearize " + scenario + " --at 0.5 --json");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"state", "A", "B", "eigenvalues", "controllability_singular_values", "rank", "A_cl",
+                          "closed_loop_eigenvalues", "closed_loop_state", "structural_verdict", "controller_jacobian"}) {
+    INFO(key);
+    REQUIRE(j.contains(key));
+  }
+  CHECK(j["at"] == 0.5);
+  CHECK(j["B"][0].size() == 1);  // q1 failed: only q2's input
+  CHECK(j["A_cl"].size() == 4);
+  CHECK(j["structural_verdict"]["verdict"] == "recoverable_stable");
+  CHECK(j["structural_verdict"]["method"]["coupling"] == "canonical form");
+
+  const std::pair<std::string, std::string> bad[] = {
+      {"linearize " + scenario + " --at 11", "pd1991_fig2_recovery.yaml:20: duration: --at 11 is beyond the scenario's end (10 s)"},
+      {"linearize " + scenario + " --at -1", "pd1991_fig2_recovery.yaml:20: duration: --at -1 is negative"},
+      {"linearize " + scenario + " --at 1,2", "--at: expected one time"},
+      {"linearize " + scenario + " --at 1 --q 0,0", "--q: a scenario (--at) sets the state"},
+  };
+  for (const auto& [arguments, message] : bad) {
+    INFO(arguments);
+    const Run e = run_cli(arguments);
+    CHECK(e.status == 2);
+    CHECK(e.out.empty());
+    CHECK_THAT(e.err, Catch::Contains(message));
+  }
+}
