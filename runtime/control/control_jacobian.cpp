@@ -53,7 +53,7 @@ ControlResult differenced_control_jacobian(const Controller& controller, int dof
   };
   Vector qq = q, vv = qd, zz = z;
   for (Eigen::Index k = 0; k < dof; ++k) {
-    const double h = step_for(q[k], 1e-2);
+    const double h = step_for(q[k], 1.0);
     ControlResult s = column(h, [&](double sign, Vector& tau, Vector& dz) {
       qq[k] = q[k] + sign * h;
       ControlResult r = evaluate(t, qq, qd, z, tau, dz);
@@ -63,7 +63,7 @@ ControlResult differenced_control_jacobian(const Controller& controller, int dof
     if (!s.ok) return s;
   }
   for (Eigen::Index k = 0; k < dof; ++k) {
-    const double h = step_for(qd[k], 1e-2);
+    const double h = step_for(qd[k], 1.0);
     ControlResult s = column(h, [&](double sign, Vector& tau, Vector& dz) {
       vv[k] = qd[k] + sign * h;
       ControlResult r = evaluate(t, q, vv, z, tau, dz);
@@ -73,7 +73,7 @@ ControlResult differenced_control_jacobian(const Controller& controller, int dof
     if (!s.ok) return s;
   }
   for (Eigen::Index k = 0; k < states; ++k) {
-    const double h = step_for(z[k], 1e-2);
+    const double h = step_for(z[k], 1.0);
     ControlResult s = column(h, [&](double sign, Vector& tau, Vector& dz) {
       zz[k] = z[k] + sign * h;
       ControlResult r = evaluate(t, q, qd, zz, tau, dz);

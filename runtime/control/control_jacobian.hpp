@@ -28,8 +28,8 @@ struct ControlJacobian {
 };
 
 // Central differences of the law's torque (and state derivative) in every coordinate, rate,
-// state and in t: step 6e-6 max(|x_k|, 1e-2) (t: 6e-6 max(|t|, 1)), as the stiff integrators'
-// finite-difference Jacobians. Fails where the law fails at a probe.
+// state and in t: step 6e-6 max(|x_k|, 1) (t: 6e-6 max(|t|, 1); a smaller floor lets round-off
+// of the stiff laws' large torques dominate). Fails where the law fails at a probe.
 ControlResult differenced_control_jacobian(const Controller& controller, int dof, double t, const Vector& q,
                                            const Vector& qd, const Vector& z, ControlJacobian& J);
 
