@@ -12,6 +12,7 @@ Results: bench/README.md (Python module).
 
 import argparse
 import os
+import time
 import timeit
 
 import numpy as np
@@ -58,7 +59,15 @@ def main():
             print("%-31s %-16s %8s %8s %8s %8s %8s %8s %8s %7.2f %7.2f" % (
                 name, kernel, *("%.0fns" % (t * 1e9) for t in (table, batch, model, one, one_out, two, two_out)),
                 one_out / batch, one_out / two_out))
+    # Whether a 2-thread call runs on two cores at all on this machine: process CPU time / wall.
     robot = recoverdyn.load("iiwa7_fixed")
+    q = np.random.default_rng(3).uniform(-1, 1, (a.n, robot.dof))
+    for threads in (1, 2):
+        wall, cpu = time.perf_counter(), time.process_time()
+        for _ in range(a.repeat):
+            robot.mass_matrix(q, threads=threads)
+        wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+        print("iiwa7_fixed mass_matrix, threads=%d: CPU / wall = %.2f" % (threads, cpu / wall))
     q0 = np.zeros(robot.dof)
     loops = 100000
     noop = best(lambda: [_core._noop() for _ in range(loops)], a.repeat) / loops

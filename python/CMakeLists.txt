@@ -48,7 +48,10 @@ target_compile_definitions(recoverdyn_python PRIVATE RECOVERDYN_CLI_PATH="$<TARG
                            RECOVERDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(recoverdyn_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(recoverdyn_python PRIVATE ${RECOVERDYN_WARNINGS})
-set_target_properties(recoverdyn_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+# One translation unit (a unity build of the files): the pybind11 headers dominate each file's
+# compile time: 149 s as seven units against 54 s as one (wall, a loaded 2-core machine).
+set_target_properties(recoverdyn_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir}
+                      UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
 # The pure-Python part, copied next to the extension on every build.
 file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/recoverdyn/*.py)
