@@ -4,6 +4,7 @@
 #include "python/kernel_runner.hpp"
 
 #include <fmt/format.h>
+#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 
@@ -71,6 +72,22 @@ void bind_kernels(py::class_<Robot, std::shared_ptr<Robot>>& robot) {
         });
       },
       q, qd, py::arg("tau"), threads, out, "qdd = H^-1 (tau - C qd - g); ValueError where H is singular");
+  robot.def(
+      "spring_force",
+      [](const Robot& r, py::handle q, py::object threads, py::object out) {
+        return run(r, {{"q", q}}, {{r.model->dof()}}, {threads, out},
+                   [](const RobotModel& m, State& s) { put(m.spring_force(s.in[0]), s.out[0]); });
+      },
+      q, threads, out, "flexible joints: dV_el/dTheta (paper 2 eq. 16a); zeros when rigid");
+  robot.def(
+      "damping_force",
+      [](const Robot& r, py::handle qd, py::object threads, py::object out) {
+        return run(r, {{"qd", qd}}, {{r.model->dof()}}, {threads, out},
+                   [](const RobotModel& m, State& s) { put(m.damping_force(s.in[0]), s.out[0]); });
+      },
+      qd, threads, out, "flexible joints: dD/dTheta_dot (paper 2 eq. 16b); zeros when rigid");
+  robot.def("motor_input", [](const Robot& r) { return py::array_t<double>(py::cast(r.model->motor_input())); },
+            "flexible joints: N (dof x motor_count), paper 2 eq. (19c)");
   robot.def(
       "kinetic_energy",
       [](const Robot& r, py::handle q, py::handle qd, py::object threads, py::object out) {

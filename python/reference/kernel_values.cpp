@@ -34,6 +34,8 @@ std::vector<double> evaluate(const RobotModel& m, const std::string& kernel, con
   else if (kernel == "nonlinear_effects") emit(m.nonlinear_effects(q, qd), out);
   else if (kernel == "inverse_dynamics") emit(m.inverse_dynamics_derivatives(q, qd, x).tau, out);
   else if (kernel == "forward_dynamics") emit(*m.forward_dynamics(q, qd, x), out);
+  else if (kernel == "spring_force") emit(m.spring_force(q), out);
+  else if (kernel == "damping_force") emit(m.damping_force(qd), out);
   else if (kernel == "kinetic_energy") out.push_back(m.kinetic_energy(q, qd));
   else if (kernel == "potential_energy") out.push_back(m.potential_energy(q));
   else if (kernel == "base_velocity") {

@@ -18,6 +18,8 @@ KERNELS = {
     "nonlinear_effects": ("q qd", lambda r: True),
     "inverse_dynamics": ("q qd x", lambda r: True),
     "forward_dynamics": ("q qd x", lambda r: True),
+    "spring_force": ("q", lambda r: True),
+    "damping_force": ("qd", lambda r: True),
     "kinetic_energy": ("q qd", lambda r: True),
     "potential_energy": ("q", lambda r: True),
     "base_velocity": ("q qd", lambda r: r.base == "free_floating"),
@@ -58,6 +60,15 @@ def test_every_kernel_equals_the_cpp_model_bit_for_bit(name):
         assert np.array_equal(flat(batched, len(q)), expected), kernel
         looped = np.vstack([flat(call(robot, kernel, q[k], qd[k], x[k]), 1) for k in range(len(q))])
         assert np.array_equal(looped, expected), kernel
+
+
+def test_flexible_joints_and_overlays():
+    robot = recoverdyn.load("np2015_flexible_planar")
+    assert robot.motor_count == 2 and robot.motor_input().shape == (robot.dof, 2)
+    q, qd, _ = states(robot, 3)
+    assert np.any(robot.spring_force(q) != 0) and np.any(robot.damping_force(qd) != 0)
+    ur5 = recoverdyn.load("robots/ur5_free_floating.yaml")  # an overlay of robots/ur5.urdf, built in by name
+    assert ur5.builtin and ur5.name == "ur5_free_floating" and ur5.base == "free_floating" and ur5.dof == 6
 
 
 def test_jacobian_kernel_equals_the_table():
