@@ -104,10 +104,12 @@ if(RECOVERDYN_WITH_GENERATOR)
   recoverdyn_embed_files(recoverdyn_compile embedded_runtime_headers
                          FILES runtime/model/kernel_table.hpp runtime/model/kernel_catalogue.def)
   target_link_libraries(recoverdyn_cli PUBLIC CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-  # `recoverdyn sweep` over MPI ranks (generator/cli/sweep_mpi.cpp): on where MPI is found.
+  # `recoverdyn sweep` over MPI ranks (generator/cli/sweep_mpi.cpp): on where MPI is found. Off in
+  # the sanitized builds: Open MPI's own allocations at MPI_Init are LeakSanitizer reports.
   find_package(MPI COMPONENTS CXX QUIET)
   include(CMakeDependentOption)
-  cmake_dependent_option(RECOVERDYN_WITH_MPI "Distribute `recoverdyn sweep` over MPI ranks" ON "MPI_CXX_FOUND" OFF)
+  cmake_dependent_option(RECOVERDYN_WITH_MPI "Distribute `recoverdyn sweep` over MPI ranks" ON
+                         "MPI_CXX_FOUND;NOT RECOVERDYN_SANITIZE;NOT RECOVERDYN_FUZZ" OFF)
   if(RECOVERDYN_WITH_MPI)
     target_sources(recoverdyn_cli PRIVATE generator/cli/sweep_mpi.cpp)
     target_link_libraries(recoverdyn_cli PUBLIC MPI::MPI_CXX)

@@ -102,6 +102,18 @@ def test_threads_split_a_batch_without_changing_a_bit():
     assert np.array_equal(robot.mass_matrix(q, threads=4), robot.mass_matrix(q, threads=1))
 
 
+def test_contiguous_float64_is_read_in_place():
+    from recoverdyn import _core
+    q = np.zeros((4, 2))
+    assert _core._reads_in_place(q, 2) and _core._reads_in_place(q[1], 2) and _core._reads_in_place(q[1:3], 2)
+    assert not _core._reads_in_place(np.asfortranarray(q), 2)
+    assert not _core._reads_in_place(q.astype(np.float32), 2)
+    assert not _core._reads_in_place(q.tolist(), 2)
+    readonly = np.zeros(2)
+    readonly.flags.writeable = False
+    assert _core._reads_in_place(readonly, 2)
+
+
 def test_inputs_other_than_contiguous_float64_are_converted():
     robot = recoverdyn.load("pd1991_fixed_2link")
     q = np.array([[0.1, 0.2], [0.3, 0.4]])
