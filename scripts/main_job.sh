@@ -258,6 +258,39 @@ if [ -f "$python_dir/recoverdyn/__init__.py" ]; then
   md ""
 fi
 
+# ------------------------------------------------------------------ design study (docs/sweep_format.md)
+# robots/sweeps/pd1991_l2_counterweight.yaml: paper 1 Fig. 3 with joint 2 failed under the PD law
+# (23), l2 from 0 to 0.5 m, 200 random initial states each (`recoverdyn sweep`, all cores), its
+# figures (`recoverdyn plot-sweep`) and the fraction that converges without drift against l2.
+if "$bin" sweep --help > /dev/null 2>&1; then
+  study="$out/sweeps/pd1991_l2_counterweight"
+  mkdir -p "$study"
+  echo "main_job: sweep pd1991_l2_counterweight" >&2
+  md "## Design study: drift-free recovery against the counterweight (l2)"
+  md ""
+  html "<h2>Design study: drift-free recovery against the counterweight (l2)</h2>"
+  if "$bin" sweep "$repo/robots/sweeps/pd1991_l2_counterweight.yaml" -o "$study" > "$study/sweep.log" 2>&1 &&
+     "$bin" plot-sweep "$study" >> "$study/sweep.log" 2>&1; then
+    md "Paper 1 Fig. 3, joint 2 failed, PD law (23); 11 designs l2 = 0 .. 0.5 m x 200 random initial states ([cases.csv](sweeps/pd1991_l2_counterweight/cases.csv), [summary.json](sweeps/pd1991_l2_counterweight/summary.json)). The paper's claim: only l2 = 0 (q2 ignorable) recovers without drift."
+    md ""
+    md "| l2 (m) | cases | drift-free | exact verdict |"
+    md "| --- | --- | --- | --- |"
+    # Columns by name; drift_free is the last one (a quoted stop_reason may hold commas, never after it).
+    awk -F, 'NR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
+             { k = $col["l2"]; n[k]++; ok[k] += ($NF == "1"); v[k] = $col["verdict"] } END { for (k in n) printf "| %s | %d | %.3f | %s |\n", k, n[k], ok[k] / n[k], v[k] }' \
+      "$study/cases.csv" | sort -t'|' -k2 -g >> "$index"
+    md ""
+    md "![success rate](sweeps/pd1991_l2_counterweight/success_rate.png)"
+    md ""
+    md "![success map](sweeps/pd1991_l2_counterweight/success_map.png) ![metric histograms](sweeps/pd1991_l2_counterweight/histograms.png)"
+    html "<p><a href=\"sweeps/pd1991_l2_counterweight/cases.csv\">cases.csv</a> · <a href=\"sweeps/pd1991_l2_counterweight/summary.json\">summary.json</a><br><img src=\"sweeps/pd1991_l2_counterweight/success_rate.svg\" width=\"800\"><br><img src=\"sweeps/pd1991_l2_counterweight/success_map.svg\" width=\"800\"><br><img src=\"sweeps/pd1991_l2_counterweight/histograms.svg\" width=\"800\"></p>"
+  else
+    md "- the sweep failed, see [log](sweeps/pd1991_l2_counterweight/sweep.log)"
+    html "<p>the sweep failed, see <a href=\"sweeps/pd1991_l2_counterweight/sweep.log\">log</a></p>"
+  fi
+  md ""
+fi
+
 {
   echo "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>recoverdyn main job</title>"
   echo "<style>body{font-family:sans-serif;max-width:900px;margin:2em auto}img{border:1px solid #ddd}</style></head><body>"

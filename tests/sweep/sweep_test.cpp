@@ -164,6 +164,11 @@ TEST_CASE("sweep: cases.csv has the same bytes for 1 and 2 threads and 2 MPI ran
   const std::string one = slurp(dir / "one" / "cases.csv");
   CHECK(one == slurp(dir / "two" / "cases.csv"));
   CHECK(slurp(dir / "one" / "summary.json") == slurp(dir / "two" / "summary.json"));
+  // The figures of one of them (gnuplot).
+  const Run plot = run_cli("plot-sweep '" + (dir / "one").string() + "'", dir);
+  INFO(plot.err);
+  CHECK(plot.status == 0);
+  for (const char* figure : {"success_map.png", "success_rate.png", "histograms.png"}) CHECK(fs::exists(dir / "one" / figure));
   if (mpi_built(dir)) {
     // Open MPI refuses root without these (CI containers run as root).
     const Run mpi = run_command("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 --oversubscribe '" +
