@@ -76,8 +76,14 @@ void bind_robot(py::module_& m) {
   robot.def_property_readonly("description", [](const Robot& r) { return r.description; });
   robot.def("_parameter_names", [](const Robot& r) { return r.model->parameter_names(); });
   robot.def("_parameter_values", [](const Robot& r) {
-    std::shared_lock<std::shared_mutex> lock(r.mutex);
-    return r.model->parameter_values();
+    std::vector<double> values;
+    {
+      // Without the GIL while waiting: a batch that holds the lock needs the GIL to finish.
+      py::gil_scoped_release release;
+      std::shared_lock<std::shared_mutex> lock(r.mutex);
+      values = r.model->parameter_values();
+    }
+    return values;
   });
   robot.def("_parameter_defaults", [](const Robot& r) {
     std::vector<double> d;

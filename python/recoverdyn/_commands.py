@@ -26,8 +26,12 @@ def _message(stderr):
 
 def run_cli(args, quiet=True):
     """Runs `recoverdyn ARGS...` and returns its standard output."""
-    done = subprocess.run([cli_path()] + [str(a) for a in args], stdout=subprocess.PIPE,
-                          stderr=subprocess.PIPE, text=True)
+    try:
+        done = subprocess.run([cli_path()] + [str(a) for a in args], stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True)
+    except OSError as error:
+        raise RuntimeError("cannot run the recoverdyn executable %s (%s); set RECOVERDYN_CLI to it"
+                           % (cli_path(), error)) from None
     if not quiet and done.stderr:
         print(done.stderr, end="")
     if done.returncode == 0:

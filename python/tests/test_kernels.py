@@ -201,3 +201,29 @@ def test_out_writes_into_a_preallocated_array():
                                 "got dtype float32 shape (50, 7, 7)")
     with pytest.raises(ValueError, match=r"out: expected a writeable C-contiguous float64 array of shape \(7, 7\)"):
         robot.mass_matrix(q[0], out=np.empty((7, 7))[:, ::-1])
+
+
+def test_parameter_writes_during_batches_never_mix():
+    import threading
+    robot = recoverdyn.load("pd1991_fixed_2link")
+    q = states(robot, 4000)[0]
+    a = robot.mass_matrix(q)
+    robot.parameters["l2"] = 0.0
+    b = robot.mass_matrix(q)
+    stop = threading.Event()
+
+    def flip():
+        while not stop.is_set():
+            for value in (0.5, 0.0):
+                robot.parameters["l2"] = value
+
+    writer = threading.Thread(target=flip)
+    writer.start()
+    try:
+        for _ in range(20):
+            H = robot.mass_matrix(q, threads=2)
+            assert np.array_equal(H, a) or np.array_equal(H, b)  # one value for the whole batch
+            robot.parameters["l2"]
+    finally:
+        stop.set()
+        writer.join()

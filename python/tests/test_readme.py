@@ -18,7 +18,9 @@ def readme_example():
 
 
 def test_the_readme_python_example_runs():
-    done = subprocess.run([sys.executable, "-c", readme_example()], cwd=ROOT, stdout=subprocess.PIPE,
+    import recoverdyn
+    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(os.path.abspath(recoverdyn.__file__))))
+    done = subprocess.run([sys.executable, "-c", readme_example()], cwd=ROOT, env=env, stdout=subprocess.PIPE,
                           stderr=subprocess.PIPE, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     lines = done.stdout.splitlines()
