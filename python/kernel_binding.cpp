@@ -21,8 +21,11 @@ void bind_kernels(py::class_<Robot, std::shared_ptr<Robot>>& robot) {
       "mass_matrix",
       [](const Robot& r, py::handle q, py::object threads, py::object out) {
         const py::ssize_t n = r.model->dof();
-        return run(r, {{"q", q}}, {{n, n}}, {threads, out},
-                   [](const RobotModel& m, State& s) { put(m.mass_matrix(s.in[0]), s.out[0]); });
+        // RobotModel::mass_matrix is this kernel call into a new matrix; straight into the
+        // result instead (the batch's cost is then the generated kernel's).
+        return run(r, {{"q", q}}, {{n, n}}, {threads, out}, [](const RobotModel& m, State& s) {
+          m.table().mass_matrix(s.in[0].data(), s.out[0], parameters(m));
+        });
       },
       q, threads, out, "H(q) (paper 1 eq. 1): (dof,) -> (dof, dof), (N, dof) -> (N, dof, dof)");
   robot.def(
