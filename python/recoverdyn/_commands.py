@@ -143,14 +143,16 @@ def evaluate(robot_or_path, q=None, qd=None, qdd=None, tau=None, derivatives=Fal
     return json.loads(run_cli(args))
 
 
-def linearize(robot_or_path, q=None, qd=None, tau=None, failed=None, set=None):
+def linearize(robot_or_path, q=None, qd=None, tau=None, failed=None, set=None, at=None):
     """`recoverdyn linearize --json` as a dict: A, B of x = (q, qd) at one state with the failed
-    joints' inputs removed, eigenvalues, Kalman singular values and rank. failed: names."""
+    joints' inputs removed, eigenvalues, Kalman singular values and rank. failed: names. With a
+    scenario file and at=T: the scenario simulated to T, plus its closed loop (`--at T`)."""
     path, changed = _description(robot_or_path)
     if isinstance(failed, str):
         failed = [failed]
     args = (["linearize", path, "--json"] + _values("q", q) + _values("qd", qd) + _values("tau", tau)
-            + [a for name in (failed or []) for a in ("--failed", name)] + _set_args(changed, set))
+            + [a for name in (failed or []) for a in ("--failed", name)] + _set_args(changed, set)
+            + ([] if at is None else ["--at=%r" % float(at)]))
     return json.loads(run_cli(args))
 
 

@@ -80,6 +80,8 @@ def test_linearize_equals_the_cli_json():
     q = [0.0, 2.3]
     expected = cli_json("linearize", FIXED, "--json", "--q=0.0,2.3", "--failed", "q1")
     assert recoverdyn.linearize(FIXED, q=q, failed="q1") == expected
+    scenario = "robots/scenarios/pd1991_fig2_recovery.yaml"
+    assert recoverdyn.linearize(scenario, at=1.0) == cli_json("linearize", scenario, "--at", "1.0", "--json")
 
 
 def test_errors_carry_the_cli_messages():
