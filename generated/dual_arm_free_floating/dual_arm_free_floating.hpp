@@ -145,6 +145,31 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 // Operations: 377 mul, 306 add, 14 div, 12 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
+// Exact partials dtau/dq and dtau/dqd of inverse_dynamics (entry i * dof + k: dtau_i/dx_k;
+// dtau/dqdd = H*) of the free-floating system (zero momentum): the full system's forces f = Hf (0,
+// qdd) + c(nu) and Hf differentiated forward through the composite-rigid-body and Newton-Euler
+// bindings, the base eliminated numerically (dtau/dx = r'_q - X^T r'_b, r = f + Hf (a_b, 0), a_b =
+// -H_bb^-1 f_b).
+//   q [6]: coordinates
+//   qd [6]: rates
+//   qdd [6]: accelerations
+//   dtau_dq [6 x 6]: dtau_i/dq_k
+//   dtau_dqd [6 x 6]: dtau_i/dqd_k
+// Operations: 1571 mul, 1467 add, 4 div, 12 calls
+void inverse_dynamics_derivatives(const double* q, const double* qd, const double* qdd, double* dtau_dq, double* dtau_dqd, const Parameters& p = Parameters{});
+
+// Exact partials of forward_dynamics: dqdd/dq = -H^-1 dtau/dq and dqdd/dqd = -H^-1 dtau/dqd at qdd
+// = forward_dynamics(q, qd, tau), dqdd/dtau = H^-1, with forward_dynamics' factor of H.
+// Status::singular (all zero) where it is singular.
+//   q [6]: coordinates
+//   qd [6]: rates
+//   tau [6]: generalized forces
+//   dqdd_dq [6 x 6]: dqdd_i/dq_k
+//   dqdd_dqd [6 x 6]: dqdd_i/dqd_k
+//   dqdd_dtau [6 x 6]: H^-1
+// Operations: 2488 mul, 2313 add, 126 div, 24 calls
+Status forward_dynamics_derivatives(const double* q, const double* qd, const double* tau, double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau, const Parameters& p = Parameters{});
+
 // End-effector position in the base frame (origin at the base CM).
 //   q [6]: coordinates
 //   x [3]: position
@@ -1359,6 +1384,12 @@ inline void inverse_dynamics(const std::array<double, 6>& q, const std::array<do
 }
 inline Status forward_dynamics(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& tau, std::array<double, 6>& qdd, const Parameters& p = Parameters{}) {
   return forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), p);
+}
+inline void inverse_dynamics_derivatives(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& qdd, std::array<double, 36>& dtau_dq, std::array<double, 36>& dtau_dqd, const Parameters& p = Parameters{}) {
+  return inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), dtau_dq.data(), dtau_dqd.data(), p);
+}
+inline Status forward_dynamics_derivatives(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& tau, std::array<double, 36>& dqdd_dq, std::array<double, 36>& dqdd_dqd, std::array<double, 36>& dqdd_dtau, const Parameters& p = Parameters{}) {
+  return forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), p);
 }
 inline void end_effector(const std::array<double, 6>& q, std::array<double, 3>& x, const Parameters& p = Parameters{}) {
   return end_effector(q.data(), x.data(), p);

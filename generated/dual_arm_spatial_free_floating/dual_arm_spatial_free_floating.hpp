@@ -14,6 +14,8 @@
 // Operation counts (multiplications, additions, divisions, sin/cos calls) are those of the emitted
 // statements after common-subexpression elimination; fixed-size numeric blocks are counted by their
 // loop bounds.
+// No inverse/forward_dynamics_derivatives kernels above 8 coordinates (their unrolled program grows
+// like dof x the inverse dynamics); the runtime differences the value kernels.
 #pragma once
 
 #include <array>

@@ -182,6 +182,30 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 // Operations: 491 mul, 314 add, 10 div, 4 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
+// Exact partials dtau/dq and dtau/dqd of inverse_dynamics (entry i * dof + k: dtau_i/dx_k;
+// dtau/dqdd = H*) of the free-floating system (zero momentum): the full system's forces f = Hf (0,
+// qdd) + c(nu) and Hf differentiated symbolically, the base eliminated numerically (dtau/dx = r'_q
+// - X^T r'_b, r = f + Hf (a_b, 0), a_b = -H_bb^-1 f_b).
+//   q [4]: coordinates
+//   qd [4]: rates
+//   qdd [4]: accelerations
+//   dtau_dq [4 x 4]: dtau_i/dq_k
+//   dtau_dqd [4 x 4]: dtau_i/dqd_k
+// Operations: 1520 mul, 1131 add, 4 div, 4 calls
+void inverse_dynamics_derivatives(const double* q, const double* qd, const double* qdd, double* dtau_dq, double* dtau_dqd, const Parameters& p = Parameters{});
+
+// Exact partials of forward_dynamics: dqdd/dq = -H^-1 dtau/dq and dqdd/dqd = -H^-1 dtau/dqd at qdd
+// = forward_dynamics(q, qd, tau), dqdd/dtau = H^-1, with forward_dynamics' factor of H.
+// Status::singular (all zero) where it is singular.
+//   q [4]: coordinates
+//   qd [4]: rates
+//   tau [4]: generalized forces
+//   dqdd_dq [4 x 4]: dqdd_i/dq_k
+//   dqdd_dqd [4 x 4]: dqdd_i/dqd_k
+//   dqdd_dtau [4 x 4]: H^-1
+// Operations: 2155 mul, 1589 add, 62 div, 8 calls
+Status forward_dynamics_derivatives(const double* q, const double* qd, const double* tau, double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau, const Parameters& p = Parameters{});
+
 // End-effector position in the base frame (origin at the base CM).
 //   q [4]: coordinates
 //   x [3]: position
@@ -254,6 +278,12 @@ inline void inverse_dynamics(const std::array<double, 4>& q, const std::array<do
 }
 inline Status forward_dynamics(const std::array<double, 4>& q, const std::array<double, 4>& qd, const std::array<double, 4>& tau, std::array<double, 4>& qdd, const Parameters& p = Parameters{}) {
   return forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), p);
+}
+inline void inverse_dynamics_derivatives(const std::array<double, 4>& q, const std::array<double, 4>& qd, const std::array<double, 4>& qdd, std::array<double, 16>& dtau_dq, std::array<double, 16>& dtau_dqd, const Parameters& p = Parameters{}) {
+  return inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), dtau_dq.data(), dtau_dqd.data(), p);
+}
+inline Status forward_dynamics_derivatives(const std::array<double, 4>& q, const std::array<double, 4>& qd, const std::array<double, 4>& tau, std::array<double, 16>& dqdd_dq, std::array<double, 16>& dqdd_dqd, std::array<double, 16>& dqdd_dtau, const Parameters& p = Parameters{}) {
+  return forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), p);
 }
 inline void end_effector(const std::array<double, 4>& q, std::array<double, 3>& x, const Parameters& p = Parameters{}) {
   return end_effector(q.data(), x.data(), p);

@@ -143,6 +143,28 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 // Operations: 453 mul, 291 add, 11 div, 4 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
+// Exact partials dtau/dq and dtau/dqd of inverse_dynamics (entry i * dof + k: dtau_i/dx_k;
+// dtau/dqdd = H) by forward differentiation of the Lagrangian expressions.
+//   q [5]: coordinates
+//   qd [5]: rates
+//   qdd [5]: accelerations
+//   dtau_dq [5 x 5]: dtau_i/dq_k
+//   dtau_dqd [5 x 5]: dtau_i/dqd_k
+// Operations: 742 mul, 507 add, 1 div, 4 calls
+void inverse_dynamics_derivatives(const double* q, const double* qd, const double* qdd, double* dtau_dq, double* dtau_dqd, const Parameters& p = Parameters{});
+
+// Exact partials of forward_dynamics: dqdd/dq = -H^-1 dtau/dq and dqdd/dqd = -H^-1 dtau/dqd at qdd
+// = forward_dynamics(q, qd, tau), dqdd/dtau = H^-1, with forward_dynamics' factor of H.
+// Status::singular (all zero) where it is singular.
+//   q [5]: coordinates
+//   qd [5]: rates
+//   tau [5]: generalized forces
+//   dqdd_dq [5 x 5]: dqdd_i/dq_k
+//   dqdd_dqd [5 x 5]: dqdd_i/dqd_k
+//   dqdd_dtau [5 x 5]: H^-1
+// Operations: 1495 mul, 1098 add, 87 div, 8 calls
+Status forward_dynamics_derivatives(const double* q, const double* qd, const double* tau, double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau, const Parameters& p = Parameters{});
+
 // End-effector position in the base frame (fixed base: world).
 //   q [5]: coordinates
 //   x [3]: position
@@ -207,6 +229,12 @@ inline void inverse_dynamics(const std::array<double, 5>& q, const std::array<do
 }
 inline Status forward_dynamics(const std::array<double, 5>& q, const std::array<double, 5>& qd, const std::array<double, 5>& tau, std::array<double, 5>& qdd, const Parameters& p = Parameters{}) {
   return forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), p);
+}
+inline void inverse_dynamics_derivatives(const std::array<double, 5>& q, const std::array<double, 5>& qd, const std::array<double, 5>& qdd, std::array<double, 25>& dtau_dq, std::array<double, 25>& dtau_dqd, const Parameters& p = Parameters{}) {
+  return inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), dtau_dq.data(), dtau_dqd.data(), p);
+}
+inline Status forward_dynamics_derivatives(const std::array<double, 5>& q, const std::array<double, 5>& qd, const std::array<double, 5>& tau, std::array<double, 25>& dqdd_dq, std::array<double, 25>& dqdd_dqd, std::array<double, 25>& dqdd_dtau, const Parameters& p = Parameters{}) {
+  return forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), p);
 }
 inline void end_effector(const std::array<double, 5>& q, std::array<double, 3>& x, const Parameters& p = Parameters{}) {
   return end_effector(q.data(), x.data(), p);

@@ -111,6 +111,28 @@ void inverse_dynamics(const double* q, const double* qd, const double* qdd, doub
 // Operations: 140 mul, 105 add, 6 div, 4 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
+// Exact partials dtau/dq and dtau/dqd of inverse_dynamics (entry i * dof + k: dtau_i/dx_k;
+// dtau/dqdd = H) by forward differentiation through the recursive Newton-Euler bindings.
+//   q [3]: coordinates
+//   qd [3]: rates
+//   qdd [3]: accelerations
+//   dtau_dq [3 x 3]: dtau_i/dq_k
+//   dtau_dqd [3 x 3]: dtau_i/dqd_k
+// Operations: 283 mul, 248 add, 0 div, 4 calls
+void inverse_dynamics_derivatives(const double* q, const double* qd, const double* qdd, double* dtau_dq, double* dtau_dqd, const Parameters& p = Parameters{});
+
+// Exact partials of forward_dynamics: dqdd/dq = -H^-1 dtau/dq and dqdd/dqd = -H^-1 dtau/dqd at qdd
+// = forward_dynamics(q, qd, tau), dqdd/dtau = H^-1, with forward_dynamics' factor of H.
+// Status::singular (all zero) where it is singular.
+//   q [3]: coordinates
+//   qd [3]: rates
+//   tau [3]: generalized forces
+//   dqdd_dq [3 x 3]: dqdd_i/dq_k
+//   dqdd_dqd [3 x 3]: dqdd_i/dqd_k
+//   dqdd_dtau [3 x 3]: H^-1
+// Operations: 477 mul, 407 add, 33 div, 8 calls
+Status forward_dynamics_derivatives(const double* q, const double* qd, const double* tau, double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau, const Parameters& p = Parameters{});
+
 // End-effector position in the base frame (fixed base: world).
 //   q [3]: coordinates
 //   x [3]: position
@@ -381,6 +403,12 @@ inline void inverse_dynamics(const std::array<double, 3>& q, const std::array<do
 }
 inline Status forward_dynamics(const std::array<double, 3>& q, const std::array<double, 3>& qd, const std::array<double, 3>& tau, std::array<double, 3>& qdd, const Parameters& p = Parameters{}) {
   return forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), p);
+}
+inline void inverse_dynamics_derivatives(const std::array<double, 3>& q, const std::array<double, 3>& qd, const std::array<double, 3>& qdd, std::array<double, 9>& dtau_dq, std::array<double, 9>& dtau_dqd, const Parameters& p = Parameters{}) {
+  return inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), dtau_dq.data(), dtau_dqd.data(), p);
+}
+inline Status forward_dynamics_derivatives(const std::array<double, 3>& q, const std::array<double, 3>& qd, const std::array<double, 3>& tau, std::array<double, 9>& dqdd_dq, std::array<double, 9>& dqdd_dqd, std::array<double, 9>& dqdd_dtau, const Parameters& p = Parameters{}) {
+  return forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), p);
 }
 inline void end_effector(const std::array<double, 3>& q, std::array<double, 3>& x, const Parameters& p = Parameters{}) {
   return end_effector(q.data(), x.data(), p);

@@ -36,6 +36,8 @@ void table_inverse_dynamics(const double* q, const double* qd, const double* qdd
 void table_dynamics(const double* q, const double* qd, double* H, double* h, const double* p) { dynamics(q, qd, H, h, parameters_from(p)); }
 void table_nonlinear_effects(const double* q, const double* qd, double* h, const double* p) { nonlinear_effects(q, qd, h, parameters_from(p)); }
 runtime::KernelStatus table_forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const double* p) { return forward_dynamics(q, qd, tau, qdd, parameters_from(p)) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
+void table_inverse_dynamics_derivatives(const double* q, const double* qd, const double* qdd, double* dtau_dq, double* dtau_dqd, const double* p) { inverse_dynamics_derivatives(q, qd, qdd, dtau_dq, dtau_dqd, parameters_from(p)); }
+runtime::KernelStatus table_forward_dynamics_derivatives(const double* q, const double* qd, const double* tau, double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau, const double* p) { return forward_dynamics_derivatives(q, qd, tau, dqdd_dq, dqdd_dqd, dqdd_dtau, parameters_from(p)) == Status::ok ? runtime::KernelStatus::ok : runtime::KernelStatus::singular; }
 double table_kinetic_energy(const double* q, const double* qd, const double* p) { return kinetic_energy(q, qd, parameters_from(p)); }
 void table_end_effector(const double* q, double* x, const double* p) { end_effector(q, x, parameters_from(p)); }
 void table_end_effector_jacobian(const double* q, double* J, const double* p) { end_effector_jacobian(q, J, parameters_from(p)); }
@@ -74,6 +76,8 @@ const runtime::KernelTable& kernel_table() {
     t.dynamics = &table_dynamics;
     t.nonlinear_effects = &table_nonlinear_effects;
     t.forward_dynamics = &table_forward_dynamics;
+    t.inverse_dynamics_derivatives = &table_inverse_dynamics_derivatives;
+    t.forward_dynamics_derivatives = &table_forward_dynamics_derivatives;
     t.kinetic_energy = &table_kinetic_energy;
     t.end_effector = &table_end_effector;
     t.end_effector_jacobian = &table_end_effector_jacobian;

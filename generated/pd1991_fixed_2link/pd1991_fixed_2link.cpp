@@ -415,6 +415,91 @@ Status forward_dynamics(const double* q, const double* qd, const double* tau, do
   return Status::ok;
 }
 
+// inverse_dynamics_derivatives: see the header.
+void inverse_dynamics_derivatives(const double* q, const double* qd, const double* qdd, double* dtau_dq, double* dtau_dqd, const Parameters& p) {
+  const double c_q2 = std::cos(q[1]);
+  const double s_q2 = std::sin(q[1]);
+  const double t0 = p.l1 + p.r1;
+  const double t1 = qd[0] + qd[1];
+  const double t2 = 2.0 * t1;
+  const double t3 = p.m2 * p.l2;
+  const double t4 = t2 * t3;
+  const double t5 = 2.0 * qd[0];
+  const double t6 = t5 * c_q2 * t0;
+  const double t7 = p.m2 * t6;
+  const double t8 = t4 + t7;
+  const double t9 = t8 * s_q2;
+  const double t10 = s_q2 * t5 * t0;
+  const double t11 = t10 * p.m2;
+  const double t12 = t11 * c_q2;
+  const double t13 = t9 - t12;
+  const double t14 = t0 * t13;
+  const double t15 = t10 * t3;
+  const double t16 = t14 - t15;
+  const double t17 = qdd[0] * s_q2 * t0;
+  const double t18 = qd[0] * qd[0];
+  const double t19 = c_q2 * t0 * t18;
+  const double t20 = t17 - t19;
+  const double t21 = t3 * t20;
+  const double t22 = t1 * t1;
+  const double t23 = t22 * t3;
+  const double t24 = p.m2 * t20;
+  const double t25 = t23 - t24;
+  const double t26 = t25 * c_q2;
+  const double t27 = qdd[0] * c_q2 * t0;
+  const double t28 = s_q2 * t0 * t18;
+  const double t29 = t27 + t28;
+  const double t30 = t29 * p.m2;
+  const double t31 = qdd[0] + qdd[1];
+  const double t32 = t3 * t31;
+  const double t33 = t30 + t32;
+  const double t34 = s_q2 * t33;
+  const double t35 = c_q2 * t24;
+  const double t36 = s_q2 * t30;
+  const double t37 = t26 + t34 + t35 - t36;
+  const double t38 = t0 * t37;
+  const double t39 = t21 + t38;
+  const double t40 = s_q2 * t4;
+  const double t41 = t40 * t0;
+  dtau_dq[0] = 0.0;
+  dtau_dqd[0] = -t16;
+  dtau_dq[1] = -t39;
+  dtau_dqd[1] = -t41;
+  dtau_dq[2] = 0.0;
+  dtau_dqd[2] = t15;
+  dtau_dq[3] = -t21;
+  dtau_dqd[3] = 0.0;
+}
+
+// forward_dynamics_derivatives: see the header.
+Status forward_dynamics_derivatives(const double* q, const double* qd, const double* tau, double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau, const Parameters& p) {
+  double H[dof * dof];
+  double h[dof];
+  double qdd[dof];
+  double x[dof];
+  dynamics(q, qd, H, h, p);
+  if (!ldlt_factor<dof>(H)) {
+    for (int i = 0; i < dof * dof; ++i) dqdd_dq[i] = dqdd_dqd[i] = dqdd_dtau[i] = 0.0;
+    return Status::singular;
+  }
+  for (int i = 0; i < dof; ++i) qdd[i] = tau[i] - h[i];
+  ldlt_solve<dof>(H, qdd);
+  inverse_dynamics_derivatives(q, qd, qdd, dqdd_dq, dqdd_dqd, p);
+  // Column by column: x = -H^-1 (dtau/dx_k), and column k of H^-1.
+  for (int k = 0; k < dof; ++k) {
+    for (int i = 0; i < dof; ++i) x[i] = -dqdd_dq[i * dof + k];
+    ldlt_solve<dof>(H, x);
+    for (int i = 0; i < dof; ++i) dqdd_dq[i * dof + k] = x[i];
+    for (int i = 0; i < dof; ++i) x[i] = -dqdd_dqd[i * dof + k];
+    ldlt_solve<dof>(H, x);
+    for (int i = 0; i < dof; ++i) dqdd_dqd[i * dof + k] = x[i];
+    for (int i = 0; i < dof; ++i) x[i] = i == k ? 1.0 : 0.0;
+    ldlt_solve<dof>(H, x);
+    for (int i = 0; i < dof; ++i) dqdd_dtau[i * dof + k] = x[i];
+  }
+  return Status::ok;
+}
+
 // end_effector: see the header.
 void end_effector(const double* q, double* x, const Parameters& p) {
   const double c_q1 = std::cos(q[0]);

@@ -209,6 +209,28 @@ void inverse_dynamics_with_drives(const double* q, const double* qd, const doubl
 // Operations: 571 mul, 465 add, 12 div, 10 calls
 Status forward_dynamics(const double* q, const double* qd, const double* tau, double* qdd, const Parameters& p = Parameters{});
 
+// Exact partials dtau/dq and dtau/dqd of inverse_dynamics (entry i * dof + k: dtau_i/dx_k;
+// dtau/dqdd = H) by forward differentiation through the recursive Newton-Euler bindings.
+//   q [6]: coordinates
+//   qd [6]: rates
+//   qdd [6]: accelerations
+//   dtau_dq [6 x 6]: dtau_i/dq_k
+//   dtau_dqd [6 x 6]: dtau_i/dqd_k
+// Operations: 2049 mul, 1887 add, 0 div, 10 calls
+void inverse_dynamics_derivatives(const double* q, const double* qd, const double* qdd, double* dtau_dq, double* dtau_dqd, const Parameters& p = Parameters{});
+
+// Exact partials of forward_dynamics: dqdd/dq = -H^-1 dtau/dq and dqdd/dqd = -H^-1 dtau/dqd at qdd
+// = forward_dynamics(q, qd, tau), dqdd/dtau = H^-1, with forward_dynamics' factor of H.
+// Status::singular (all zero) where it is singular.
+//   q [6]: coordinates
+//   qd [6]: rates
+//   tau [6]: generalized forces
+//   dqdd_dq [6 x 6]: dqdd_i/dq_k
+//   dqdd_dqd [6 x 6]: dqdd_i/dqd_k
+//   dqdd_dtau [6 x 6]: H^-1
+// Operations: 3160 mul, 2892 add, 120 div, 20 calls
+Status forward_dynamics_derivatives(const double* q, const double* qd, const double* tau, double* dqdd_dq, double* dqdd_dqd, double* dqdd_dtau, const Parameters& p = Parameters{});
+
 // End-effector position in the base frame (fixed base: world).
 //   q [6]: coordinates
 //   x [3]: position
@@ -1373,6 +1395,12 @@ inline void inverse_dynamics_with_drives(const std::array<double, 6>& q, const s
 }
 inline Status forward_dynamics(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& tau, std::array<double, 6>& qdd, const Parameters& p = Parameters{}) {
   return forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), p);
+}
+inline void inverse_dynamics_derivatives(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& qdd, std::array<double, 36>& dtau_dq, std::array<double, 36>& dtau_dqd, const Parameters& p = Parameters{}) {
+  return inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), dtau_dq.data(), dtau_dqd.data(), p);
+}
+inline Status forward_dynamics_derivatives(const std::array<double, 6>& q, const std::array<double, 6>& qd, const std::array<double, 6>& tau, std::array<double, 36>& dqdd_dq, std::array<double, 36>& dqdd_dqd, std::array<double, 36>& dqdd_dtau, const Parameters& p = Parameters{}) {
+  return forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), p);
 }
 inline void end_effector(const std::array<double, 6>& q, std::array<double, 3>& x, const Parameters& p = Parameters{}) {
   return end_effector(q.data(), x.data(), p);

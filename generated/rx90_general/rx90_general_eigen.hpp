@@ -44,6 +44,12 @@ inline void inverse_dynamics_with_drives(const Eigen::Matrix<double, 6, 1>& q, c
 inline Status forward_dynamics(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, const Eigen::Matrix<double, 6, 1>& tau, Eigen::Matrix<double, 6, 1>& qdd, const Parameters& p = Parameters{}) {
   return forward_dynamics(q.data(), qd.data(), tau.data(), qdd.data(), p);
 }
+inline void inverse_dynamics_derivatives(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, const Eigen::Matrix<double, 6, 1>& qdd, Eigen::Matrix<double, 6, 6, Eigen::RowMajor>& dtau_dq, Eigen::Matrix<double, 6, 6, Eigen::RowMajor>& dtau_dqd, const Parameters& p = Parameters{}) {
+  return inverse_dynamics_derivatives(q.data(), qd.data(), qdd.data(), dtau_dq.data(), dtau_dqd.data(), p);
+}
+inline Status forward_dynamics_derivatives(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix<double, 6, 1>& qd, const Eigen::Matrix<double, 6, 1>& tau, Eigen::Matrix<double, 6, 6, Eigen::RowMajor>& dqdd_dq, Eigen::Matrix<double, 6, 6, Eigen::RowMajor>& dqdd_dqd, Eigen::Matrix<double, 6, 6, Eigen::RowMajor>& dqdd_dtau, const Parameters& p = Parameters{}) {
+  return forward_dynamics_derivatives(q.data(), qd.data(), tau.data(), dqdd_dq.data(), dqdd_dqd.data(), dqdd_dtau.data(), p);
+}
 inline void end_effector(const Eigen::Matrix<double, 6, 1>& q, Eigen::Matrix<double, 3, 1>& x, const Parameters& p = Parameters{}) {
   return end_effector(q.data(), x.data(), p);
 }

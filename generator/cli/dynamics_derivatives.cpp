@@ -41,16 +41,6 @@ std::vector<symbol> acceleration_symbols(const std::vector<Coordinate>& coordina
   return qdd;
 }
 
-// A coordinate whose "q" is the rate: derivative_along then differentiates by qd (the recursion
-// is polynomial in the rates, which enter as plain symbols).
-Coordinate rate_as_coordinate(const Coordinate& c) {
-  Coordinate r = c;
-  r.kind = CoordinateKind::prismatic;
-  r.quasi = false;
-  r.q = c.qd;
-  return r;
-}
-
 Matrix reshape(const std::vector<double>& v, std::size_t offset, std::size_t n) {
   Matrix m(n, std::vector<double>(n));
   for (std::size_t i = 0; i < n; ++i)
@@ -114,20 +104,11 @@ void DynamicsDerivatives::build_recursive(const RobotDescription& robot) {
   }
   std::vector<ex> outputs = H;
   outputs.insert(outputs.end(), tau.begin(), tau.end());
+  const StateDerivatives derivatives = differentiate_along_state(bindings, tau, coordinates_);
   Bindings all = bindings;
-  std::vector<std::vector<ex>> columns;
-  for (std::size_t k = 0; k < n; ++k) {
-    DifferentiatedBindings d = differentiate_bindings(bindings, tau, coordinates_[k], "dq" + std::to_string(k));
-    all.insert(all.end(), d.bindings.begin(), d.bindings.end());
-    columns.push_back(d.outputs);
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    DifferentiatedBindings d =
-        differentiate_bindings(bindings, tau, rate_as_coordinate(coordinates_[k]), "dqd" + std::to_string(k));
-    all.insert(all.end(), d.bindings.begin(), d.bindings.end());
-    columns.push_back(d.outputs);
-  }
-  for (const auto& column : columns) outputs.insert(outputs.end(), column.begin(), column.end());
+  all.insert(all.end(), derivatives.bindings.begin(), derivatives.bindings.end());
+  for (const auto& column : derivatives.by_coordinate) outputs.insert(outputs.end(), column.begin(), column.end());
+  for (const auto& column : derivatives.by_rate) outputs.insert(outputs.end(), column.begin(), column.end());
   exmap parameters;
   for (const auto& name : robot.symbol_order) parameters[robot.symbols.at(name)] = robot.symbol_defaults.at(name);
   program_ = std::make_unique<BindingProgram>(state_symbols(coordinates_, qdd), parameters, all, outputs);

@@ -34,6 +34,11 @@ struct GenerateOptions {
   // chains only (dynamics_only_applies).
   enum class Kernels { all, dynamics };
   Kernels kernels = Kernels::all;
+  // inverse/forward_dynamics_derivatives: forward differentiation unrolls 2 dof directions, so
+  // the program grows like dof x the inverse dynamics; automatic: dof <= 8 (above, the runtime
+  // differences the value kernels and `evaluate --derivatives` stays exact).
+  enum class Derivatives { automatic, always, never };
+  Derivatives derivatives = Derivatives::automatic;
   // The recovery law's singular test, relative: |h_ij| < threshold sqrt(|h_ii h_jj|) gives
   // Status::singular. The default is RecoveryController's (runtime/control/recovery_controller.hpp).
   double default_singular_threshold = 1e-3;

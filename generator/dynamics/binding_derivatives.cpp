@@ -56,4 +56,26 @@ DifferentiatedBindings differentiate_bindings(const Bindings& bindings, const st
   return out;
 }
 
+Coordinate rate_as_coordinate(const Coordinate& c) {
+  Coordinate r = c;
+  r.kind = CoordinateKind::prismatic;
+  r.quasi = false;
+  r.q = c.qd;
+  return r;
+}
+
+StateDerivatives differentiate_along_state(const Bindings& bindings, const std::vector<ex>& outputs,
+                                           const std::vector<Coordinate>& coordinates) {
+  StateDerivatives s;
+  auto along = [&](const Coordinate& coordinate, const std::string& stem, std::vector<std::vector<ex>>& columns) {
+    DifferentiatedBindings d = differentiate_bindings(bindings, outputs, coordinate, stem);
+    s.bindings.insert(s.bindings.end(), d.bindings.begin(), d.bindings.end());
+    columns.push_back(d.outputs);
+  };
+  for (std::size_t k = 0; k < coordinates.size(); ++k) along(coordinates[k], "dq" + std::to_string(k), s.by_coordinate);
+  for (std::size_t k = 0; k < coordinates.size(); ++k)
+    along(rate_as_coordinate(coordinates[k]), "dqd" + std::to_string(k), s.by_rate);
+  return s;
+}
+
 }  // namespace recoverdyn

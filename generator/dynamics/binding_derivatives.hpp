@@ -24,4 +24,17 @@ struct DifferentiatedBindings {
 DifferentiatedBindings differentiate_bindings(const Bindings& bindings, const std::vector<GiNaC::ex>& outputs,
                                               const Coordinate& coordinate, const std::string& stem);
 
+// The partials of `outputs` along every coordinate and every rate (the rates enter the
+// recursions as plain symbols), in that order: bindings of dq0, dq1, ..., dqd0, ... appended
+// after the originals, by_coordinate[k] = d(outputs)/dq_k, by_rate[k] = d(outputs)/dqd_k. With
+// no bindings, the plain symbolic derivatives of the expressions.
+struct StateDerivatives {
+  Bindings bindings;
+  std::vector<std::vector<GiNaC::ex>> by_coordinate, by_rate;
+};
+StateDerivatives differentiate_along_state(const Bindings& bindings, const std::vector<GiNaC::ex>& outputs,
+                                           const std::vector<Coordinate>& coordinates);
+// A coordinate whose "q" is the rate: derivative_along then differentiates by qd.
+Coordinate rate_as_coordinate(const Coordinate& c);
+
 }  // namespace recoverdyn

@@ -73,6 +73,7 @@ void build_inverse_and_forward_dynamics(KernelContext& c, Formulation& formulati
                                        : tree_ltdl_factor_count(lambda) + tree_ltdl_solve_count(lambda));
   k.count.additions += c.n;
   c.result.kernels.push_back(k);
+  build_dynamics_derivatives(c, formulation);
 }
 
 }  // namespace recoverdyn::codegen

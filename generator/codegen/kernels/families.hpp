@@ -12,6 +12,9 @@ void build_forces(KernelContext& c);
 // fixed (or quasi-velocity floating) base; then, for every base, inverse and forward dynamics.
 void build_fixed_base_dynamics(Formulation& formulation);
 void build_inverse_and_forward_dynamics(KernelContext& c, Formulation& formulation);
+// dynamics_derivatives.cpp: inverse_dynamics_derivatives (through the formulation) and
+// forward_dynamics_derivatives from it and the factor of H, for every base.
+void build_dynamics_derivatives(KernelContext& c, Formulation& formulation);
 // free_floating.cpp: the same quantities for a free-floating base (zero momentum) and its
 // full inertia, base velocity, generalized Jacobian, base CM.
 void build_free_floating_dynamics(KernelContext& c, Formulation& formulation);

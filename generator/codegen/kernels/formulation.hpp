@@ -50,6 +50,10 @@ class Formulation {
   // builds them from inertia_and_bias / bias and the force kernels.
   virtual bool dynamics() { return false; }
   virtual bool nonlinear_effects() { return false; }
+
+  // ---- The inverse_dynamics_derivatives kernel (dtau/dq, dtau/dqd, every base) when this
+  // formulation can differentiate its own inverse dynamics; false: none.
+  virtual bool inverse_dynamics_derivatives() { return false; }
 };
 
 // Can the recursions describe this robot? (Rigid serial chain, fixed or free-floating base.)

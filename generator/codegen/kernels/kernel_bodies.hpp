@@ -19,6 +19,25 @@ KernelSpec inertia_and_bias_helper(const KernelContext& c);
 KernelSpec energy_kernel(const KernelContext& c, const GiNaC::ex& T, const Bindings& bindings);
 // momentum: H qd.
 KernelSpec momentum_kernel(const KernelContext& c, const GiNaC::matrix& H, const Bindings& bindings);
+// inverse_dynamics_derivatives from the inverse dynamics `tau` (over `bindings`, accelerations as
+// the extra inputs) differentiated along every coordinate and rate (dynamics_derivatives.cpp);
+// `how` completes its documentation.
+KernelSpec inverse_dynamics_derivatives_kernel(const KernelContext& c, const std::vector<GiNaC::ex>& tau,
+                                               const Bindings& bindings, const std::vector<ProgramInput>& accelerations,
+                                               const std::string& how);
+// The same for a free-floating base, eliminated numerically (eliminated_base_derivatives.cpp)
+// from what the formulation provides: Hf and dHf/dq_k as outputs "Hf", "dHf" (full_inertia_
+// derivatives), and the full system's forces f = Hf (0, qdd) + c(nu) (base rows first) at the
+// base twist placeholders, over their bindings; `how` completes the documentation.
+struct EliminatedBase {
+  std::vector<ProgramOutput> inertia_outputs;
+  Bindings inertia_bindings;
+  std::vector<GiNaC::ex> forces;
+  Bindings force_bindings;
+  std::vector<GiNaC::ex> twist;
+  std::vector<ProgramInput> twist_inputs, accelerations;
+};
+KernelSpec eliminated_base_derivatives_kernel(const KernelContext& c, const EliminatedBase& e, const std::string& how);
 // full_mass_matrix's signature and documentation.
 KernelSpec full_mass_matrix_spec(const KernelContext& c);
 

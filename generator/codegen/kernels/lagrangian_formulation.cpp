@@ -148,6 +148,7 @@ class LagrangianFormulation : public Formulation {
   }
 
   void reduced_dynamics(const BaseTwist& twist) override {
+    twist_ = twist;
     const int n = c_.n, nb = c_.result.base_dim;
     const OperationCount full_count = c_.find("full_mass_matrix").count;
     KernelSpec mass = c_.spec("mass_matrix",
@@ -213,6 +214,40 @@ class LagrangianFormulation : public Formulation {
 
   bool free_floating_inverse_dynamics() override { return false; }
 
+  // tau = H qdd + C qd + g + spring + damping as expressions, differentiated symbolically; a
+  // free-floating base (eliminated numerically) through the full system.
+  bool inverse_dynamics_derivatives() override {
+    std::vector<ProgramInput> accelerations;
+    std::vector<ex> qdd;
+    c_.acceleration_symbols(accelerations, qdd);
+    if (c_.result.free_floating) {
+      if (c_.has_gravity) return false;
+      EliminatedBase e;
+      full_inertia_derivatives(twist_, e.inertia_outputs, e.inertia_bindings);
+      const matrix& Hf = c_.d.full_blocks.full;
+      e.forces = full_bias(c_, Hf, twist_.symbols, c_.d.kinematics.geometry == Geometry::planar);
+      const int nb = static_cast<int>(Hf.rows()) - c_.n;
+      for (std::size_t m = 0; m < e.forces.size(); ++m)
+        for (int j = 0; j < c_.n; ++j) e.forces[m] += Hf(m, nb + j) * qdd[j];
+      e.twist = twist_.symbols;
+      e.twist_inputs = twist_.inputs;
+      e.accelerations = accelerations;
+      c_.result.kernels.push_back(eliminated_base_derivatives_kernel(c_, e, "symbolically"));
+      return true;
+    }
+    std::vector<ex> tau(c_.n);
+    for (int i = 0; i < c_.n; ++i) {
+      ex t = bias_[i];
+      for (int j = 0; j < c_.n; ++j) t += c_.d.inertia(i, j) * qdd[j];
+      if (c_.has_gravity) t += (*c_.d.gravity)(i, 0);
+      if (c_.d.spring_force) t += (*c_.d.spring_force)(i, 0) + (*c_.d.damping_force)(i, 0);
+      tau[i] = t;
+    }
+    c_.result.kernels.push_back(
+        inverse_dynamics_derivatives_kernel(c_, tau, {}, accelerations, "of the Lagrangian expressions"));
+    return true;
+  }
+
  private:
   std::vector<ex> bias() const {
     if (c_.d.quasi_velocity_base) return KernelContext::entries(c_.d.velocity.bias);  // Euler-Poincare terms included
@@ -230,6 +265,7 @@ class LagrangianFormulation : public Formulation {
 
   KernelContext& c_;
   std::vector<ex> bias_;  // C qd, shared by the bias kernel and inertia_and_bias
+  BaseTwist twist_;       // free-floating: the base twist placeholders
 };
 
 }  // namespace

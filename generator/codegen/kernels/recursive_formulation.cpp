@@ -166,6 +166,35 @@ class RecursiveFormulation : public Formulation {
     return true;
   }
 
+  // Fixed base: the Newton-Euler bindings of inverse_dynamics; free-floating: the full system's
+  // Newton-Euler and composite-rigid-body bindings, the base eliminated numerically.
+  bool inverse_dynamics_derivatives() override {
+    std::vector<ProgramInput> accelerations;
+    std::vector<ex> qdd;
+    c_.acceleration_symbols(accelerations, qdd);
+    if (!c_.result.free_floating) {
+      SpatialRecursions rnea(c_.d.kinematics);
+      const std::vector<ex> tau = with_joint_forces(rnea.newton_euler(c_.rate_symbols(), qdd, gravity_base_acceleration()));
+      c_.result.kernels.push_back(inverse_dynamics_derivatives_kernel(
+          c_, tau, rnea.bindings(), accelerations, "through the recursive Newton-Euler bindings"));
+      return true;
+    }
+    if (c_.has_extra_forces()) return false;
+    EliminatedBase e;
+    BaseTwist twist;
+    twist.symbols = c_.base_twist_symbols(c_.result.base_dim, &twist.inputs);
+    full_inertia_derivatives(twist, e.inertia_outputs, e.inertia_bindings);
+    SpatialRecursions rnea(c_.d.kinematics, twist.symbols);
+    e.forces = rnea.newton_euler(c_.rate_symbols(), qdd);
+    e.force_bindings = rnea.bindings();
+    e.twist = twist.symbols;
+    e.twist_inputs = twist.inputs;
+    e.accelerations = accelerations;
+    c_.result.kernels.push_back(eliminated_base_derivatives_kernel(
+        c_, e, "forward through the composite-rigid-body and Newton-Euler bindings"));
+    return true;
+  }
+
   // --kernels dynamics: mass_matrix and bias only.
   void dynamics_only() {
     c_.result.notes.push_back("Generated with --kernels dynamics: mass_matrix and bias only.");
