@@ -30,7 +30,12 @@ std::string to_string(StiffMethod method) {
 }
 
 std::string to_string(StiffJacobian jacobian) {
-  return jacobian == StiffJacobian::analytic ? "analytic" : "finite_difference";
+  switch (jacobian) {
+    case StiffJacobian::automatic: return "automatic";
+    case StiffJacobian::analytic: return "analytic";
+    case StiffJacobian::finite_difference: return "finite_difference";
+  }
+  return "?";
 }
 
 namespace {
@@ -267,7 +272,7 @@ StiffStatistics integrate_sampled_stiff(const OdeRhs& rhs, OdeState& x, const st
                                         const StiffIntegratorSettings& settings, const OdeObserver& observe,
                                         const OdeJacobian& jacobian) {
   const OdeJacobian none;
-  const OdeJacobian& exact = settings.jacobian == StiffJacobian::analytic ? jacobian : none;
+  const OdeJacobian& exact = settings.jacobian == StiffJacobian::finite_difference ? none : jacobian;
   if (times.empty()) return {};
   if (times.size() == 1) {
     observe(x, times.front());

@@ -26,9 +26,10 @@
 namespace recoverdyn::runtime {
 
 enum class StiffMethod { rosenbrock4, cvode_bdf };
-// Where the methods' Jacobian comes from: the caller's exact one (when it passes one) or finite
-// differences of the right-hand side (the scenario key integrator.jacobian).
-enum class StiffJacobian { analytic, finite_difference };
+// Where the methods' Jacobian comes from (the scenario key integrator.jacobian): the caller's
+// analytic one (when it passes one) or finite differences of the right-hand side; automatic
+// leaves the choice to the caller (the simulator: analytic where it is exact, see simulator.hpp).
+enum class StiffJacobian { automatic, analytic, finite_difference };
 
 std::string to_string(StiffMethod method);
 std::string to_string(StiffJacobian jacobian);
@@ -39,7 +40,7 @@ using OdeJacobian = std::function<void(const OdeState& x, double t, std::vector<
 struct StiffIntegratorSettings {
   bool enabled = false;  // the simulator uses a stiff method instead of IntegratorSettings' method
   StiffMethod method = StiffMethod::rosenbrock4;
-  StiffJacobian jacobian = StiffJacobian::analytic;  // analytic: used where the caller passes one
+  StiffJacobian jacobian = StiffJacobian::automatic;
   double abs_tol = 1e-9;
   double rel_tol = 1e-9;
   double max_step = 0;        // 0: unlimited
@@ -56,7 +57,8 @@ struct StiffStatistics {
 };
 
 // As integrate_sampled (observer at every time in `times`, exceptions end the run early, x holds
-// the state reached). `jacobian` (may be empty) is used when settings.jacobian is analytic.
+// the state reached). `jacobian` (may be empty) is used unless settings.jacobian is
+// finite_difference.
 StiffStatistics integrate_sampled_stiff(const OdeRhs& rhs, OdeState& x, const std::vector<double>& times,
                                         const StiffIntegratorSettings& settings, const OdeObserver& observe,
                                         const OdeJacobian& jacobian = {});

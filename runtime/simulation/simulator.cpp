@@ -290,6 +290,15 @@ void Simulator::closed_loop_derivative(const OdeState& x, OdeState& dxdt, double
   }
 }
 
+bool Simulator::analytic_jacobian_used() const {
+  switch (setup_.stiff.jacobian) {
+    case StiffJacobian::analytic: return true;
+    case StiffJacobian::finite_difference: return false;
+    case StiffJacobian::automatic: break;
+  }
+  return model_.has_dynamics_derivatives() && (stateful_ ? stateful_->exact_jacobian() : controller_.exact_jacobian());
+}
+
 Vector Simulator::controller_state(const OdeState& x) const {
   return Eigen::Map<const Vector>(x.data() + controller_offset(), controller_states_);
 }
@@ -335,14 +344,16 @@ SimulationResult Simulator::run(const ProgressCallback& progress) const {
       ~Clock() { seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
     } clock{start, result.wall_seconds};
     if (setup_.stiff.enabled) {
-      // The exact closed-loop Jacobian (closed_loop_jacobian.cpp) unless the scenario asks for
-      // finite differences.
+      // The closed-loop Jacobian of closed_loop_jacobian.cpp where the scenario asks for it, and by
+      // default where it is exact (emitted derivative kernels, a law with exact partials).
       Matrix J;
-      auto exact = [&](const OdeState& s, double t, std::vector<double>& dfdx, OdeState& dfdt) {
-        jacobian(s, t, J, dfdt);
-        dfdx.assign(J.data(), J.data() + J.size());  // row-major
-      };
-      StiffStatistics stats = integrate_sampled_stiff(rhs, x, times, setup_.stiff, observe, exact);
+      OdeJacobian analytic;
+      if (analytic_jacobian_used())
+        analytic = [&](const OdeState& s, double t, std::vector<double>& dfdx, OdeState& dfdt) {
+          jacobian(s, t, J, dfdt);
+          dfdx.assign(J.data(), J.data() + J.size());  // row-major
+        };
+      StiffStatistics stats = integrate_sampled_stiff(rhs, x, times, setup_.stiff, observe, analytic);
       result.rhs_evaluations = stats.rhs_evaluations;
       result.jacobian_evaluations = stats.jacobian_evaluations;
       result.steps = stats.steps;

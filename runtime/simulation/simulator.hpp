@@ -88,6 +88,13 @@ class Simulator {
   // Its exact Jacobian df/dx (state_size square) and df/dt (closed_loop_jacobian.cpp: the robot's
   // partials and the controller's by the chain rule); throws std::runtime_error as above.
   void closed_loop_jacobian(const OdeState& x, double t, Matrix& J, OdeState& dfdt) const;
+  // Whether a stiff run uses closed_loop_jacobian: integrator.jacobian analytic, or by default
+  // (automatic) where it is exact, i.e. the table has the emitted derivative kernels and the law
+  // exact partials (PD, motor / attitude PID). The recovery law (12) and the feedback
+  // linearization (45) are differenced inside it; on Example 2 (45) CVODE with that Jacobian ran
+  // into a cascade of error-test failures at t = 52-55 s (bench/README.md), so they keep the
+  // solvers' own differences unless asked.
+  bool analytic_jacobian_used() const;
   // The controller's states z in an ODE state (empty for a law without states).
   Vector controller_state(const OdeState& x) const;
 

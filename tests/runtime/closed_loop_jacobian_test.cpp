@@ -3,8 +3,8 @@
 // use: the recovery law (12) on a fixed base and on a spatial free-floating base (quaternion
 // rows), PD (23) on a planar free-floating base (theta0 row), the motor PID (34), with the
 // reaction-wheel PID (41b), and the feedback linearization (45) with its path reference states;
-// then the stiff integrators with the exact and the differenced Jacobian: the same trajectories,
-// and fewer right-hand sides with the exact one on Example 2.
+// then the stiff integrators with the analytic and the differenced Jacobian: the same
+// trajectories, and fewer right-hand sides with the analytic one on Examples 1 and 2.
 #include "tests/runtime/runtime_test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -111,5 +111,17 @@ TEST_CASE("stiff integrators: exact and differenced Jacobians give the same run"
       CHECK(exact.rhs_evaluations < differenced.rhs_evaluations);
       if (method == StiffMethod::rosenbrock4) CHECK(2 * exact.rhs_evaluations < differenced.rhs_evaluations);
     }
+  }
+}
+
+TEST_CASE("stiff integrators: the default Jacobian is the analytic one where it is exact", "[runtime][jacobian][stiff]") {
+  // Motor PID (34): exact partials, so analytic by default; law (45) is differenced inside the
+  // closed-loop Jacobian, so by default the solvers keep their own differences.
+  for (const auto& [name, analytic] : {std::pair{"np2015_ex1_pid", true}, std::pair{"np2015_ex2_circle", false}}) {
+    INFO(name);
+    const SimulationResult r =
+        test::run_scenario(name, test::generated_lookup(), [](Scenario& s) { s.setup.duration = 0.5; }).result;
+    REQUIRE(r.completed);
+    CHECK(r.analytic_jacobian == analytic);
   }
 }
