@@ -42,3 +42,11 @@ target_link_libraries(recoverdyn_runtime_parity_bench PRIVATE recoverdyn_generat
 target_compile_definitions(recoverdyn_runtime_parity_bench PRIVATE RECOVERDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(recoverdyn_runtime_parity_bench PRIVATE ${RECOVERDYN_WARNINGS})
 set_target_properties(recoverdyn_runtime_parity_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
+# The stiff integrators with the exact closed-loop Jacobian against finite differences.
+add_executable(recoverdyn_stiff_jacobian_bench stiff_jacobian_bench.cpp)
+target_include_directories(recoverdyn_stiff_jacobian_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(recoverdyn_stiff_jacobian_bench PRIVATE recoverdyn_robots recoverdyn_runtime benchmark::benchmark)
+target_compile_definitions(recoverdyn_stiff_jacobian_bench PRIVATE RECOVERDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(recoverdyn_stiff_jacobian_bench PRIVATE ${RECOVERDYN_WARNINGS})
+set_target_properties(recoverdyn_stiff_jacobian_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
