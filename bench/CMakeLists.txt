@@ -43,6 +43,13 @@ target_compile_definitions(recoverdyn_runtime_parity_bench PRIVATE RECOVERDYN_SO
 target_compile_options(recoverdyn_runtime_parity_bench PRIVATE ${RECOVERDYN_WARNINGS})
 set_target_properties(recoverdyn_runtime_parity_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
+# The emitted derivative kernels against finite differences of the value kernels.
+add_executable(recoverdyn_derivatives_bench derivatives_bench.cpp)
+target_include_directories(recoverdyn_derivatives_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(recoverdyn_derivatives_bench PRIVATE recoverdyn_robots recoverdyn_runtime benchmark::benchmark)
+target_compile_options(recoverdyn_derivatives_bench PRIVATE ${RECOVERDYN_WARNINGS})
+set_target_properties(recoverdyn_derivatives_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+
 # The stiff integrators with the exact closed-loop Jacobian against finite differences.
 add_executable(recoverdyn_stiff_jacobian_bench stiff_jacobian_bench.cpp)
 target_include_directories(recoverdyn_stiff_jacobian_bench PRIVATE ${PROJECT_SOURCE_DIR})
