@@ -159,7 +159,9 @@ void write_sweep_summary(const std::string& directory, const std::string& sweep_
   j["failed"] = per_failed;
   j["stop_reasons"] = stops;
   nlohmann::json metrics = nlohmann::json::object();
-  for (auto& [c, values] : numeric) {
+  for (auto& entry : numeric) {
+    std::vector<double>& values = entry.second;  // a plain reference: lambdas cannot capture bindings (C++17)
+    const std::size_t c = entry.first;
     std::sort(values.begin(), values.end());
     // Quantiles by linear interpolation between order statistics.
     auto quantile = [&](double p) {
