@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 using namespace recoverdyn;
 using namespace recoverdyn::runtime;
@@ -123,5 +125,38 @@ TEST_CASE("stiff integrators: the default Jacobian is the analytic one where it 
         test::run_scenario(name, test::generated_lookup(), [](Scenario& s) { s.setup.duration = 0.5; }).result;
     REQUIRE(r.completed);
     CHECK(r.analytic_jacobian == analytic);
+  }
+}
+
+TEST_CASE("scenario: integrator.jacobian is read and checked at its line", "[runtime][jacobian][scenario]") {
+  auto text_of = [](const std::string& name) {
+    std::ifstream in(test::scenario_path(name));
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  auto with_jacobian = [](std::string text, const std::string& method, const std::string& value) {
+    const std::string key = "method: " + method;
+    text.replace(text.find(key), key.size(), key + "\n  jacobian: " + value);
+    return text;
+  };
+  const std::string ex1 = test::scenario_path("np2015_ex1_pid"), fig2 = test::scenario_path("pd1991_fig2_recovery");
+  CHECK(parse_scenario(with_jacobian(text_of("np2015_ex1_pid"), "cvode_bdf", "finite_difference"), ex1,
+                       test::generated_lookup()).setup.stiff.jacobian == StiffJacobian::finite_difference);
+  CHECK(load_scenario(ex1, test::generated_lookup()).setup.stiff.jacobian == StiffJacobian::automatic);
+  const std::pair<std::string, std::string> bad[] = {
+      {with_jacobian(text_of("np2015_ex1_pid"), "cvode_bdf", "exact"),
+       ":25: integrator.jacobian: unknown Jacobian 'exact' (expected analytic or finite_difference)"},
+      {with_jacobian(text_of("pd1991_fig2_recovery"), "dopri5", "analytic"),
+       ":24: integrator.jacobian: a Jacobian belongs to the stiff methods"},
+  };
+  for (const auto& [text, message] : bad) {
+    INFO(message);
+    try {
+      parse_scenario(text, text.find("np2015") != std::string::npos ? ex1 : fig2, test::generated_lookup());
+      FAIL("accepted");
+    } catch (const ScenarioError& e) {
+      CHECK_THAT(e.what(), Catch::Contains(message));
+    }
   }
 }
