@@ -132,15 +132,31 @@ include(cmake/RecoverdynAddRobot.cmake OPTIONAL)
 # ---------------------------------------------------------------- tests
 # One Catch2 executable per folder of tests/ (tests/<area>/*.cpp -> recoverdyn_<area>_tests),
 # each test case registered with ctest. Areas that need the generator are skipped without it.
+# tests/peers adds the other engines' numbers to code paths the other areas already run; the
+# sanitized pass of scripts/setup_and_test.sh leaves it out (the engines are not instrumented).
+option(RECOVERDYN_BUILD_PEERS "Build the cross-validation tests against MuJoCo, DART and KDL (tests/peers)" ON)
 if(RECOVERDYN_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 REQUIRED)
   include(Catch)
   add_library(recoverdyn_test_main OBJECT tests/main.cpp)
   target_link_libraries(recoverdyn_test_main PUBLIC Catch2::Catch2)
+  # tests/support: generator-side test helpers (independent reference dynamics), compiled once
+  # and linked into every generator test area that uses them.
+  if(RECOVERDYN_WITH_GENERATOR)
+    file(GLOB TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS tests/support/*.cpp)
+    add_library(recoverdyn_test_support STATIC ${TEST_SUPPORT_SOURCES})
+    target_include_directories(recoverdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(recoverdyn_test_support PUBLIC recoverdyn_generator)
+    target_compile_options(recoverdyn_test_support PRIVATE ${RECOVERDYN_WARNINGS})
+  endif()
   file(GLOB TEST_AREAS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/*)
   foreach(area ${TEST_AREAS})
     if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area} OR area STREQUAL "data" OR area STREQUAL "support")
+      continue()
+    endif()
+    if(area STREQUAL "peers" AND NOT RECOVERDYN_BUILD_PEERS)
+      message(STATUS "peers: cross-validation against MuJoCo/DART/KDL not built (RECOVERDYN_BUILD_PEERS=OFF)")
       continue()
     endif()
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area}/CMakeLists.txt)
@@ -150,13 +166,7 @@ if(RECOVERDYN_BUILD_TESTS)
     if(NOT RECOVERDYN_WITH_GENERATOR AND NOT area STREQUAL "runtime")
       continue()
     endif()
-    # tests/support holds generator-side test helpers (independent reference dynamics); the runtime
-    # area must build without GiNaC, so it does not get them.
-    if(area STREQUAL "runtime")
-      file(GLOB AREA_SOURCES CONFIGURE_DEPENDS tests/${area}/*.cpp)
-    else()
-      file(GLOB AREA_SOURCES CONFIGURE_DEPENDS tests/${area}/*.cpp tests/support/*.cpp)
-    endif()
+    file(GLOB AREA_SOURCES CONFIGURE_DEPENDS tests/${area}/*.cpp)
     if(NOT AREA_SOURCES)
       continue()
     endif()
@@ -164,7 +174,10 @@ if(RECOVERDYN_BUILD_TESTS)
     add_executable(${target} ${AREA_SOURCES} $<TARGET_OBJECTS:recoverdyn_test_main>)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${target} PRIVATE Catch2::Catch2 recoverdyn_robots recoverdyn_runtime)
-    if(RECOVERDYN_WITH_GENERATOR)
+    # The runtime area must also build without GiNaC, so it does not use tests/support.
+    if(RECOVERDYN_WITH_GENERATOR AND NOT area STREQUAL "runtime")
+      target_link_libraries(${target} PRIVATE recoverdyn_test_support recoverdyn_generator)
+    elseif(RECOVERDYN_WITH_GENERATOR)
       target_link_libraries(${target} PRIVATE recoverdyn_generator)
     endif()
     target_compile_definitions(${target} PRIVATE

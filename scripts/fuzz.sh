@@ -18,7 +18,7 @@ configure() {
   # stack traces (full -g makes the GiNaC-heavy objects and links much larger and slower).
   cmake -S . -B "$1" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
-    -DRECOVERDYN_SANITIZE=ON -DRECOVERDYN_FUZZ=ON -DRECOVERDYN_BUILD_BENCH=OFF
+    -DRECOVERDYN_SANITIZE=ON -DRECOVERDYN_FUZZ=ON -DRECOVERDYN_BUILD_BENCH=OFF -DRECOVERDYN_BUILD_PEERS=OFF
 }
 if [[ "${1:-}" == --configure ]]; then
   configure "${2:?fuzz.sh --configure DIR}"

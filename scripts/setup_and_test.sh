@@ -6,6 +6,8 @@
 #   1. Release build (build/) and ctest.
 #   2. The whole suite once more, built with clang-14, AddressSanitizer and
 #      UndefinedBehaviorSanitizer (build-sanitize/): any report fails the test that produced it.
+#      Without tests/peers (RECOVERDYN_BUILD_PEERS=OFF): the engines it compares with are not
+#      instrumented, and the recoverdyn code it runs is run by the other areas.
 #      Skip with RECOVERDYN_SANITIZER_BUILD=0.
 #   3. The libFuzzer harnesses of fuzz/ for RECOVERDYN_FUZZ_SECONDS each (default 60; 0 skips),
 #      scripts/fuzz.sh. They are built in the same sanitized build directory: one clang build

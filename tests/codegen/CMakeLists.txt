@@ -6,10 +6,10 @@ if(NOT RECOVERDYN_WITH_GENERATOR)
   return()
 endif()
 
-file(GLOB CODEGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${PROJECT_SOURCE_DIR}/tests/support/*.cpp)
+file(GLOB CODEGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(recoverdyn_codegen_tests ${CODEGEN_TEST_SOURCES} $<TARGET_OBJECTS:recoverdyn_test_main>)
 target_include_directories(recoverdyn_codegen_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(recoverdyn_codegen_tests PRIVATE Catch2::Catch2 recoverdyn_generator recoverdyn_robots recoverdyn_runtime)
+target_link_libraries(recoverdyn_codegen_tests PRIVATE Catch2::Catch2 recoverdyn_test_support recoverdyn_generator recoverdyn_robots recoverdyn_runtime)
 target_compile_definitions(recoverdyn_codegen_tests PRIVATE
   RECOVERDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RECOVERDYN_BINARY_DIR="${CMAKE_BINARY_DIR}")
