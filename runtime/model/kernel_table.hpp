@@ -75,8 +75,8 @@ struct KernelTable {
 
   // The kernels of the catalogue (nullptr where the robot has none; see kernel_catalogue.def
   // for each one's meaning). Optional ones the runtime fills in: dynamics, nonlinear_effects,
-  // forward_dynamics and kinetic_energy from H, b and the force kernels; generalized_jacobian by
-  // finite differences.
+  // forward_dynamics and kinetic_energy from H, b and the force kernels; generalized_jacobian and
+  // inverse/forward_dynamics_derivatives by finite differences of the value kernels.
 #define RECOVERDYN_KERNEL(scope, name, result, arguments, doc) RECOVERDYN_FIELD_##scope(name, result, arguments)
 #define RECOVERDYN_PAIR_KERNEL(scope, name, joint_word, result, arguments, doc)
 #include "runtime/model/kernel_catalogue.def"
