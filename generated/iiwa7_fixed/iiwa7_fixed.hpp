@@ -36,6 +36,12 @@ struct Parameters {
 // Operations: 127 mul, 43 add, 0 div, 10 calls
 void gravity(const double* q, double* g, const Parameters& p = Parameters{});
 
+// dg/dq = d^2 V/dq^2 (symmetric), the gravity part of dtau/dq.
+//   q [7]: coordinates
+//   dg_dq [7 x 7]: dg_i/dq_k, symmetric
+// Operations: 277 mul, 89 add, 0 div, 10 calls
+void gravity_derivative(const double* q, double* dg_dq, const Parameters& p = Parameters{});
+
 // Potential energy V(q) (gravity and joint springs, paper 2 eq. 16a).
 //   q [7]: coordinates
 // Operations: 32 mul, 14 add, 0 div, 10 calls
@@ -1751,6 +1757,9 @@ void pd_failure_recovery_torque_failed_q7_acting_q6(const double* q, const doubl
 // std::array overloads.
 inline void gravity(const std::array<double, 7>& q, std::array<double, 7>& g, const Parameters& p = Parameters{}) {
   return gravity(q.data(), g.data(), p);
+}
+inline void gravity_derivative(const std::array<double, 7>& q, std::array<double, 49>& dg_dq, const Parameters& p = Parameters{}) {
+  return gravity_derivative(q.data(), dg_dq.data(), p);
 }
 inline double potential_energy(const std::array<double, 7>& q, const Parameters& p = Parameters{}) {
   return potential_energy(q.data(), p);

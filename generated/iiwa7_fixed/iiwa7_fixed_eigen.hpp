@@ -11,6 +11,9 @@ namespace recoverdyn::generated::iiwa7_fixed {
 inline void gravity(const Eigen::Matrix<double, 7, 1>& q, Eigen::Matrix<double, 7, 1>& g, const Parameters& p = Parameters{}) {
   return gravity(q.data(), g.data(), p);
 }
+inline void gravity_derivative(const Eigen::Matrix<double, 7, 1>& q, Eigen::Matrix<double, 7, 7, Eigen::RowMajor>& dg_dq, const Parameters& p = Parameters{}) {
+  return gravity_derivative(q.data(), dg_dq.data(), p);
+}
 inline double potential_energy(const Eigen::Matrix<double, 7, 1>& q, const Parameters& p = Parameters{}) {
   return potential_energy(q.data(), p);
 }

@@ -123,6 +123,12 @@ struct Parameters {
 // Operations: 289 mul, 100 add, 4 div, 10 calls
 void gravity(const double* q, double* g, const Parameters& p = Parameters{});
 
+// dg/dq = d^2 V/dq^2 (symmetric), the gravity part of dtau/dq.
+//   q [6]: coordinates
+//   dg_dq [6 x 6]: dg_i/dq_k, symmetric
+// Operations: 777 mul, 222 add, 4 div, 10 calls
+void gravity_derivative(const double* q, double* dg_dq, const Parameters& p = Parameters{});
+
 // Potential energy V(q) (gravity and joint springs, paper 2 eq. 16a).
 //   q [6]: coordinates
 // Operations: 58 mul, 26 add, 5 div, 10 calls
@@ -1362,6 +1368,9 @@ void pd_failure_recovery_torque_failed_q6_acting_q5(const double* q, const doubl
 // std::array overloads.
 inline void gravity(const std::array<double, 6>& q, std::array<double, 6>& g, const Parameters& p = Parameters{}) {
   return gravity(q.data(), g.data(), p);
+}
+inline void gravity_derivative(const std::array<double, 6>& q, std::array<double, 36>& dg_dq, const Parameters& p = Parameters{}) {
+  return gravity_derivative(q.data(), dg_dq.data(), p);
 }
 inline double potential_energy(const std::array<double, 6>& q, const Parameters& p = Parameters{}) {
   return potential_energy(q.data(), p);

@@ -114,6 +114,7 @@ void table_mass_matrix(const double* q, double* H, const double* p) { mass_matri
 void table_bias(const double* q, const double* qd, double* b, const double* p) { bias(q, qd, b, parameters_from(p)); }
 void table_coriolis_matrix(const double* q, const double* qd, double* C, const double* p) { coriolis_matrix(q, qd, C, parameters_from(p)); }
 void table_gravity(const double* q, double* g, const double* p) { gravity(q, g, parameters_from(p)); }
+void table_gravity_derivative(const double* q, double* dg_dq, const double* p) { gravity_derivative(q, dg_dq, parameters_from(p)); }
 double table_potential_energy(const double* q, const double* p) { return potential_energy(q, parameters_from(p)); }
 void table_inverse_dynamics(const double* q, const double* qd, const double* qdd, double* tau, const double* p) { inverse_dynamics(q, qd, qdd, tau, parameters_from(p)); }
 void table_dynamics(const double* q, const double* qd, double* H, double* h, const double* p) { dynamics(q, qd, H, h, parameters_from(p)); }
@@ -204,6 +205,7 @@ const runtime::KernelTable& kernel_table() {
     t.bias = &table_bias;
     t.coriolis_matrix = &table_coriolis_matrix;
     t.gravity = &table_gravity;
+    t.gravity_derivative = &table_gravity_derivative;
     t.potential_energy = &table_potential_energy;
     t.inverse_dynamics = &table_inverse_dynamics;
     t.dynamics = &table_dynamics;

@@ -107,6 +107,14 @@ Vector RobotModel::gravity(const Vector& q) const {
   return g;
 }
 
+Matrix RobotModel::gravity_derivative(const Vector& q) const {
+  if (!table_->gravity) return Matrix::Zero(dof(), dof());
+  if (!table_->gravity_derivative) return central_differences(q, [&](const Vector& x) { return gravity(x); });
+  Matrix dg(dof(), dof());
+  table_->gravity_derivative(q.data(), dg.data(), parameter_data());
+  return dg;
+}
+
 void RobotModel::dynamics(const Vector& q, const Vector& qd, Matrix& H, Vector& h) const {
   H.resize(dof(), dof());
   h.resize(dof());

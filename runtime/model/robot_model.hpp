@@ -72,6 +72,8 @@ class RobotModel {
   Matrix mass_matrix(const Vector& q) const;
   Vector bias(const Vector& q, const Vector& qd) const;           // C(q, qd) qd
   Vector gravity(const Vector& q) const;                          // zero without gravity
+  // dg/dq (symmetric; zero without gravity): the kernel, else central differences of gravity.
+  Matrix gravity_derivative(const Vector& q) const;
   bool has_gravity() const { return table_->gravity != nullptr; }
   // H and h = C qd + joint_forces at one state (tau = H qdd + h, eq. 1): the fused kernel (one
   // trigonometric pass) when the table has it.

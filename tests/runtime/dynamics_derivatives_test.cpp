@@ -1,8 +1,8 @@
 // RobotModel's derivatives of the equations of motion (paper 1 eq. 1, paper 2 eqs. 19b-27) for
 // every generated robot: the emitted kernels (every robot kind up to 8 coordinates emits them;
-// the 12-joint dual arm gets the differenced fallback) against this test's
-// own central differences of the value kernels inverse_dynamics and forward_dynamics,
-// dqdd/dtau H = I, and the runtime's differenced fallback (a table without the kernels) against
+// the 12-joint dual arm gets the differenced fallback) against this test's own central
+// differences of the value kernels inverse_dynamics, forward_dynamics and gravity; dqdd/dtau H = I;
+// dg/dq symmetric; and the runtime's differenced fallback (a table without the kernels) against
 // the kernels.
 #include "runtime/model/robot_model.hpp"
 #include "tests/runtime/runtime_test_support.hpp"
@@ -66,6 +66,11 @@ TEST_CASE("dynamics derivatives of every generated robot agree with central diff
     CHECK(relative_error(Matrix(id.tau.transpose()), Matrix(inverse(m, q, qd, qdd).transpose())) < 1e-12);
     CHECK(relative_error(id.dtau_dq, differences(q, [&](const Vector& x) { return inverse(m, x, qd, qdd); })) < 1e-7);
     CHECK(relative_error(id.dtau_dqd, differences(qd, [&](const Vector& x) { return inverse(m, q, x, qdd); })) < 1e-7);
+
+    const Matrix dg = m.gravity_derivative(q);
+    CHECK((table->gravity_derivative != nullptr) == m.has_gravity());
+    CHECK(relative_error(dg, differences(q, [&](const Vector& x) { return m.gravity(x); })) < 1e-7);
+    CHECK(relative_error(dg, dg.transpose()) < 1e-12);
 
     const Vector tau = inverse(m, q, qd, qdd);
     const auto fd = m.forward_dynamics_derivatives(q, qd, tau);

@@ -1,7 +1,8 @@
 // Generalized forces besides inertia: gravity g(q) = dV/dq and the potential energy, and for
 // flexible joints (paper 2) the spring and damper forces of eqs. (16a), (16b) and the motor
-// input matrix of eq. (19c). Built first: the dynamics kernels call them.
+// input matrix of eq. (19c), and dg/dq. Built first: the dynamics kernels call them.
 #include "generator/codegen/kernels/families.hpp"
+#include "generator/symbolic/coordinates.hpp"
 
 #include <fmt/format.h>
 
@@ -42,6 +43,16 @@ void build_forces(KernelContext& c) {
     std::vector<ProgramOutput> outs;
     KernelContext::vector_outputs(outs, KernelContext::entries(*c.d.gravity), "g");
     c.result.kernels.push_back(c.tape_kernel(c.spec("gravity", "Gravity vector g(q) = dV/dq."), false, outs));
+    // dg/dq = d^2 V/dq^2 is symmetric: the upper triangle, mirrored.
+    matrix dg(c.n, c.n);
+    for (int k = 0; k < c.n; ++k) {
+      CoordinateDifferentiator along(c.d.coordinates[k]);
+      for (int i = 0; i <= k; ++i) dg(i, k) = dg(k, i) = along((*c.d.gravity)(i, 0));
+    }
+    outs.clear();
+    KernelContext::symmetric_outputs(outs, dg, "dg_dq");
+    c.result.kernels.push_back(c.tape_kernel(
+        c.spec("gravity_derivative", "dg/dq = d^2 V/dq^2 (symmetric), the gravity part of dtau/dq."), false, outs));
   }
   if (c.has_gravity || c.d.spring_force) {
     std::vector<ProgramOutput> outs{{c.d.potential_energy, {"energy"}, 0}};
