@@ -1,6 +1,12 @@
 #include "generator/dynamics/binding_program.hpp"
 
+#include "generator/symbolic/expression_printer.hpp"
+#include "generator/symbolic/expression_tape.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <string>
 #include <stdexcept>
 
 namespace recoverdyn {
@@ -27,6 +33,35 @@ BindingProgram::BindingProgram(const std::vector<symbol>& inputs, const exmap& p
   // A binding's slot is its expression's slot: later uses of the symbol read it.
   for (const auto& [name, value] : bindings) slot_of_symbol_[name] = compile(value);
   for (const ex& e : outputs) outputs_.push_back(compile(e));
+  order_operands_canonically();
+}
+
+// GiNaC hands over the operands of sums and products in an address-dependent order, and
+// floating-point sums round differently in different orders: the same canonical order as the
+// expression tape's (order_operands_canonically_in) makes evaluate() give the same bits in
+// every run. A real (non-integer) exponent only needs a key of its own: an even stand-in
+// exponent from its text (the base of a real power is positive, so no sign passes through).
+void BindingProgram::order_operands_canonically() {
+  std::vector<TapeOp> mirror(ops_.size());
+  for (std::size_t i = 0; i < ops_.size(); ++i) {
+    const Op& op = ops_[i];
+    TapeOp& t = mirror[i];
+    t.args.assign(operands_.begin() + op.first, operands_.begin() + op.first + op.count);
+    switch (op.kind) {
+      case Op::Kind::constant: t.kind = TapeOp::Kind::constant; t.exact = exact_[i]; break;
+      case Op::Kind::input: t.kind = TapeOp::Kind::input; t.input = op.input; break;
+      case Op::Kind::add: t.kind = TapeOp::Kind::add; break;
+      case Op::Kind::mul: t.kind = TapeOp::Kind::mul; break;
+      case Op::Kind::pow_int: t.kind = TapeOp::Kind::pow; t.exponent = op.exponent; break;
+      case Op::Kind::pow_real:
+        t.kind = TapeOp::Kind::pow;
+        t.exponent = static_cast<long>(std::hash<std::string>{}(to_text(exact_[i])) << 1);
+        break;
+    }
+  }
+  order_operands_canonically_in(mirror);
+  for (std::size_t i = 0; i < ops_.size(); ++i)
+    std::copy(mirror[i].args.begin(), mirror[i].args.end(), operands_.begin() + ops_[i].first);
 }
 
 int BindingProgram::constant(const ex& exact) {

@@ -41,6 +41,7 @@ class BindingProgram {
   };
   int compile(const GiNaC::ex& e);
   int compile_node(const GiNaC::ex& e);
+  void order_operands_canonically();
   int constant(const GiNaC::ex& exact);
   std::vector<Op> ops_;
   std::vector<int> operands_;

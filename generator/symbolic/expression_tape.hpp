@@ -31,6 +31,13 @@ struct TapeOp {
   long double wide = 0;
 };
 
+// The canonical operand order of expression_tape_order.cpp on any slot list whose operands
+// precede their users: sorts the operands of every sum and product in place by a key that
+// neither GiNaC's address-dependent operand order nor its choice of a sum's sign changes, and
+// returns the keys. Shared by ExpressionTape and BindingProgram, so both evaluate the same
+// sums in the same order in every run.
+std::vector<std::uint64_t> order_operands_canonically_in(std::vector<TapeOp>& ops);
+
 // A real GiNaC number in long double, also beyond the double range.
 long double wide_value(const GiNaC::numeric& value);
 

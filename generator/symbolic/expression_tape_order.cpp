@@ -40,30 +40,32 @@ enum Tag : std::uint64_t { tag_input = 1, tag_constant, tag_add, tag_mul, tag_po
 
 }  // namespace
 
-void ExpressionTape::order_operands_canonically() {
-  keys_.assign(ops_.size(), 0);
-  std::vector<int> sign(ops_.size(), 1);
+void ExpressionTape::order_operands_canonically() { keys_ = order_operands_canonically_in(ops_); }
+
+std::vector<std::uint64_t> order_operands_canonically_in(std::vector<TapeOp>& ops) {
+  std::vector<std::uint64_t> keys(ops.size(), 0);
+  std::vector<int> sign(ops.size(), 1);
   const std::uint64_t unit_key = mix(tag_constant, text_hash("1"));
-  auto by_key = [&](int a, int b) { return keys_[a] < keys_[b]; };
-  for (std::size_t i = 0; i < ops_.size(); ++i) {  // operands precede their users
-    TapeOp& op = ops_[i];
+  auto by_key = [&](int a, int b) { return keys[a] < keys[b]; };
+  for (std::size_t i = 0; i < ops.size(); ++i) {  // operands precede their users
+    TapeOp& op = ops[i];
     switch (op.kind) {
       case TapeOp::Kind::input:
-        keys_[i] = mix(tag_input, static_cast<std::uint64_t>(op.input));
+        keys[i] = mix(tag_input, static_cast<std::uint64_t>(op.input));
         break;
       case TapeOp::Kind::constant: {
         // The printed form is canonical; without its leading minus it is the same for c and -c.
         const bool negative = to_text(op.exact).rfind('-', 0) == 0;
         sign[i] = negative ? -1 : 1;
-        keys_[i] = mix(tag_constant, text_hash(to_text(negative ? ex(-op.exact) : op.exact)));
+        keys[i] = mix(tag_constant, text_hash(to_text(negative ? ex(-op.exact) : op.exact)));
         break;
       }
       case TapeOp::Kind::add: {
         std::stable_sort(op.args.begin(), op.args.end(), by_key);
         sign[i] = sign[op.args.front()];  // the leading term is taken positive
         std::uint64_t h = tag_add;
-        for (int a : op.args) h = mix(mix(h, keys_[a]), sign[a] == sign[i] ? 1 : 2);
-        keys_[i] = h;
+        for (int a : op.args) h = mix(mix(h, keys[a]), sign[a] == sign[i] ? 1 : 2);
+        keys[i] = h;
         break;
       }
       case TapeOp::Kind::mul: {
@@ -72,22 +74,23 @@ void ExpressionTape::order_operands_canonically() {
         int counted = 0, last = -1;
         for (int a : op.args) {
           sign[i] *= sign[a];
-          if (keys_[a] == unit_key) continue;  // -1 * x has the key of x
-          h = mix(h, keys_[a]);
+          if (keys[a] == unit_key) continue;  // -1 * x has the key of x
+          h = mix(h, keys[a]);
           ++counted;
           last = a;
         }
-        keys_[i] = counted == 1 ? keys_[last] : h;
+        keys[i] = counted == 1 ? keys[last] : h;
         break;
       }
       case TapeOp::Kind::pow: {
         const int base = op.args.front();
         sign[i] = (op.exponent % 2 != 0) ? sign[base] : 1;
-        keys_[i] = mix(mix(tag_pow, keys_[base]), static_cast<std::uint64_t>(op.exponent));
+        keys[i] = mix(mix(tag_pow, keys[base]), static_cast<std::uint64_t>(op.exponent));
         break;
       }
     }
   }
+  return keys;
 }
 
 std::size_t ExpressionTape::node_count() const {
