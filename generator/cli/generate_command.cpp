@@ -1,5 +1,5 @@
 // recoverdyn generate ROBOT.yaml -o DIR [--stats] [--christoffel auto|always|never] [--set ...]
-//   [--kernels all|dynamics] [--timing]:
+//   [--kernels all|dynamics] [--derivatives auto|always|never] [--timing]:
 // a small C++ library for one robot (see generator/codegen/robot_library.hpp). --kernels dynamics
 // emits mass_matrix and bias only (H and C qd, derived by the recursions from the kinematic
 // model); --timing prints the seconds of reading, derivation, CSE and emission (files written
@@ -30,6 +30,7 @@ struct GenerateCommandOptions {
   std::string output_directory;
   std::string registry;
   std::string christoffel = "auto";
+  std::string derivatives = "auto";
   std::string kernels = "all";
   bool timing = false;
   std::string label;
@@ -89,6 +90,13 @@ int run_generate(const GenerateCommandOptions& o) {
   else if (o.christoffel != "auto")
     throw UsageError("--christoffel: expected auto, always or never");
 
+  if (o.derivatives == "always")
+    options.derivatives = codegen::GenerateOptions::Derivatives::always;
+  else if (o.derivatives == "never")
+    options.derivatives = codegen::GenerateOptions::Derivatives::never;
+  else if (o.derivatives != "auto")
+    throw UsageError("--derivatives: expected auto, always or never");
+
   if (o.kernels == "dynamics")
     options.kernels = codegen::GenerateOptions::Kernels::dynamics;
   else if (o.kernels != "all")
@@ -139,6 +147,8 @@ void register_generate(CLI::App& app, CommandRunner& run) {
   cmd->add_option("-o,--output", options->output_directory, "output directory (e.g. generated/NAME)");
   cmd->add_option("--registry", options->registry, "write the kernel registry source to this file");
   cmd->add_option("--christoffel", options->christoffel, "emit christoffel(): auto (dof <= 4), always, never");
+  cmd->add_option("--derivatives", options->derivatives,
+                  "emit inverse/forward_dynamics_derivatives: auto (dof <= 8), always, never");
   cmd->add_option("--label", options->label, "how the generated files name the description");
   cmd->add_option("--set", options->set, "override design-parameter defaults: name=value[,name=value]");
   cmd->add_flag("--stats", options->stats, "print the operation count of every kernel");
