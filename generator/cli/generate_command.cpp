@@ -1,5 +1,5 @@
 // recoverdyn generate ROBOT.yaml -o DIR [--stats] [--christoffel auto|always|never] [--set ...]
-//   [--kernels all|dynamics] [--derivatives auto|always|never] [--timing]:
+//   [--kernels all|dynamics] [--derivatives auto|always|never] [--max-joints N] [--timing]:
 // a small C++ library for one robot (see generator/codegen/robot_library.hpp). --kernels dynamics
 // emits mass_matrix and bias only (H and C qd, derived by the recursions from the kinematic
 // model); --timing prints the seconds of reading, derivation, CSE and emission (files written
@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -32,6 +33,7 @@ struct GenerateCommandOptions {
   std::string christoffel = "auto";
   std::string derivatives = "auto";
   std::string kernels = "all";
+  int max_joints = 100;
   bool timing = false;
   std::string label;
   std::vector<std::string> set;
@@ -78,6 +80,25 @@ int run_registry(const GenerateCommandOptions& o) {
   return 0;
 }
 
+// The size guard. The full library's cost grows about as n^3.7 in the joints (measured on
+// planar chains: 30 joints 3.8 s and 120 MB, 60 joints 51 s and 0.96 GB), so a few hundred joints
+// would run for hours and exhaust memory; --kernels dynamics (H and C qd by the recursions) stays
+// near O(n^2) (200 joints: 9 s, 0.35 GB). A request over the limit says so before any work.
+void check_size(const RobotDescription& robot, const codegen::GenerateOptions& options,
+                const GenerateCommandOptions& o) {
+  const int joints = static_cast<int>(robot.joint_count());
+  if (o.max_joints < 0) throw UsageError("--max-joints: expected a count >= 0 (0: no limit)");
+  if (o.max_joints == 0 || joints <= o.max_joints || options.kernels == codegen::GenerateOptions::Kernels::dynamics)
+    return;
+  throw UsageError(fmt::format(
+      "generate: {}: the full kernel library of {} joints is over the size guard --max-joints {} "
+      "(its derivation grows about as n^3.7: 60 joints take ~50 s and ~1 GB, so {} joints would take "
+      "~{:.0f} min and ~{:.0f} GB); use --kernels dynamics (H and C qd by the recursions, O(n^2)), or "
+      "--max-joints 0 to generate anyway",
+      o.inputs[0], joints, o.max_joints, joints, 50.0 / 60.0 * std::pow(joints / 60.0, 3.7),
+      std::pow(joints / 60.0, 3.7)));
+}
+
 int run_generate(const GenerateCommandOptions& o) {
   if (!o.registry.empty()) return run_registry(o);
   if (o.inputs.size() != 1) throw UsageError("generate: expected exactly one robot description");
@@ -108,6 +129,7 @@ int run_generate(const GenerateCommandOptions& o) {
   if (options.kernels == codegen::GenerateOptions::Kernels::dynamics && !codegen::dynamics_only_applies(robot))
     throw UsageError(fmt::format("--kernels dynamics: {} is not a rigid chain on a fixed or free-floating base",
                                  o.inputs[0]));
+  check_size(robot, options, o);
   auto read = std::chrono::steady_clock::now();
   std::string label = o.label.empty() ? description_label(o.inputs[0]) : o.label;
   codegen::GeneratedLibrary lib = codegen::generate_robot_library(robot, label, options);
@@ -149,6 +171,8 @@ void register_generate(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--christoffel", options->christoffel, "emit christoffel(): auto (dof <= 4), always, never");
   cmd->add_option("--derivatives", options->derivatives,
                   "emit inverse/forward_dynamics_derivatives: auto (dof <= 8), always, never");
+  cmd->add_option("--max-joints", options->max_joints,
+                  "size guard of the full library (default 100; 0: no limit; --kernels dynamics has none)");
   cmd->add_option("--label", options->label, "how the generated files name the description");
   cmd->add_option("--set", options->set, "override design-parameter defaults: name=value[,name=value]");
   cmd->add_flag("--stats", options->stats, "print the operation count of every kernel");
