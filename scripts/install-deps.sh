@@ -16,6 +16,7 @@ packages=(
   clang-14 libclang-rt-14-dev        # libFuzzer harnesses and sanitizer runtimes (fuzz/)
   python3-dev pybind11-dev python3-numpy   # the Python module (python/, docs/python.md)
   python3-pytest python3-yaml python3-matplotlib   # its tests and examples/python
+  libopenmpi-dev openmpi-bin         # `recoverdyn sweep` over MPI ranks (generator/cli/sweep_mpi.cpp)
 )
 if [[ "${RECOVERDYN_WITH_PEERS:-1}" == 1 ]]; then
   packages+=(libmujoco-dev libdart-dev liborocos-kdl-dev liburdfdom-dev)
