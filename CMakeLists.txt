@@ -72,6 +72,14 @@ recoverdyn_layer(runtime     DIRS runtime               USES support)
 # An object library: every robot's table is linked into each program that links the robots
 # directly (programs do; objects do not pass on through a static library that uses them).
 recoverdyn_layer(robots      DIRS generated             OBJECT USES runtime)
+if(RECOVERDYN_SANITIZE OR RECOVERDYN_FUZZ)
+  # AddressSanitizer only for the generated kernels: their straight-line functions of thousands
+  # of statements (the free-floating arms' derivative kernels) take clang-14 over ten minutes each
+  # with ASan and UBSan together, against 6 s with ASan alone. UBSan's checks have nothing to find
+  # in double arithmetic on fixed-size arrays; ASan still checks every access they make.
+  get_target_property(_robot_sources recoverdyn_robots SOURCES)
+  set_source_files_properties(${_robot_sources} PROPERTIES COMPILE_OPTIONS "-fno-sanitize=undefined")
+endif()
 recoverdyn_layer(symbolic    DIRS generator/symbolic    GENERATOR)
 recoverdyn_layer(description DIRS generator/description GENERATOR USES symbolic support)
 recoverdyn_layer(model       DIRS generator/model       GENERATOR USES description symbolic)
