@@ -1,4 +1,4 @@
-// Kernel benchmarks (issue 7): recoverdyn's generated kernels (generated/<robot>/, through the
+// Kernel benchmarks: recoverdyn's generated kernels (generated/<robot>/, through the
 // runtime's KernelTable) against MuJoCo, DART and KDL models of the same robot description, at
 // the same states, in one process. Names: <kernel>/<robot>/<engine>; bench/report.py turns the
 // JSON output into ns/call and ratios to recoverdyn. See bench/README.md.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The benchmark suite of issue 7 (bench/README.md): kernels vs MuJoCo / DART / KDL, then the
+# The benchmark suite (bench/README.md): kernels vs MuJoCo / DART / KDL, then the
 # generator's wall time and peak memory vs SymPy. Default: everything in well under 15 minutes on
 # 2 cores (SymPy capped at 60 s per case). --full: SymPy with the issue's 10-minute cap per case.
 # --cases a,b: only these generator cases (e.g. --cases iiwa7_fixed,rx90_general --full).

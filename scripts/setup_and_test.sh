@@ -2,7 +2,7 @@
 # Builds recoverdyn and runs the whole test suite (ctest). This is the README's test command
 # and exactly what .ci/run executes. Installs missing Debian packages first.
 #
-# Three passes, all on by default (issue 8, Robustness):
+# Three passes, all on by default:
 #   1. Release build (build/) and ctest.
 #   2. The whole suite once more, built with clang-14, AddressSanitizer and
 #      UndefinedBehaviorSanitizer (build-sanitize/): any report fails the test that produced it.

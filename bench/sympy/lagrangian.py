@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""SymPy baseline for the generator benchmark (issue 7): derive H(q) and C(q, qd) qd of a robot
+"""SymPy baseline for the generator benchmark: derive H(q) and C(q, qd) qd of a robot
 with a plain SymPy Lagrangian - SymPy's faster path: kinetic energy from body Jacobians, H as its
 Hessian in qd, C qd from the Christoffel symbols of the first kind
     c_i = sum_jk 1/2 (dH_ij/dq_k + dH_ik/dq_j - dH_jk/dq_i) qd_j qd_k      (paper 1 eq. 8)

@@ -1,4 +1,4 @@
-// Controllers with their own states, integrated with the robot by the simulator (issue 6):
+// Controllers with their own states, integrated with the robot by the simulator:
 // the integral terms of the paper 2 laws (34), (41b), (45) and the reference model of Cartesian
 // path following. The simulator appends state_size() entries to the ODE state; compute_with_state
 // returns the generalized forces (dof entries; for flexible joints N tau_motor, eq. 19c).

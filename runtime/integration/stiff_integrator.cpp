@@ -46,7 +46,7 @@ namespace {
 // breaks every order condition that carries df/dt: on a non-autonomous right-hand side the local
 // error is O(h^2 f_t), i.e. first order (even x' = e^t is integrated to first order), and the
 // error controller shrinks the steps as f_t grows. That was the whole of the slow Example 2 runs
-// (issue 6): their path reference depends on t. All other coefficients agree with rodas.f.
+// (paper 2's examples): their path reference depends on t. All other coefficients agree with rodas.f.
 template <class Value>
 struct RodasCoefficients : odeint::default_rosenbrock_coefficients<Value> {
   RodasCoefficients() : d4(static_cast<Value>(-0.3620000000000023e-01)) {}

@@ -29,7 +29,7 @@ class ScenarioError : public InputError {
 
 enum class ControlLaw { none, pd, recovery, motor_pid, feedback_linearization };
 
-// Paper 2 references (issue 6): a joint-space quintic (Example 1) or an end-effector circle on a
+// Paper 2 references: a joint-space quintic (Example 1) or an end-effector circle on a
 // free-floating base (Example 2).
 struct ReferenceSpec {
   enum class Kind { none, quintic, circle } kind = Kind::none;

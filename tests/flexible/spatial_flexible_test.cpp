@@ -1,4 +1,4 @@
-// Spatial flexible-joint arms (issue 6: "planar and spatial"), checked against an independent
+// Spatial flexible-joint arms, checked against an independent
 // computation: the kinetic energy of every body - links from the from-scratch Newton-Euler
 // reference (tests/support), rotors added here from paper 2's assumptions (motor i on body i-1,
 // CM on joint i's axis at the joint, angular velocity w_{i-1} + n_i theta_m_i_dot z_i, eq. 2;

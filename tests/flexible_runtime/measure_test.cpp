@@ -136,7 +136,7 @@ Eigen::MatrixXd closed_loop_jacobian(const Simulator& sim, const OdeState& x, do
 
 }  // namespace
 
-// Diagnosis of the slow rosenbrock4 runs (issue 6 numerics): step sizes along the run, the
+// Diagnosis of the slow rosenbrock4 runs (paper 2 numerics): step sizes along the run, the
 // component that dominates the error estimate, and the spectrum of the closed-loop Jacobian.
 TEST_CASE("measure: stiff diagnosis", "[.diagnose]") {
   const std::string name = std::getenv("MEASURE_ONLY") ? std::getenv("MEASURE_ONLY") : "np2015_ex2_circle";

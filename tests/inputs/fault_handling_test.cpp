@@ -1,4 +1,4 @@
-// Robustness (issue 8): the fuzz corpus (tests/data/fuzz/, with every input the fuzzers found)
+// Robustness: the fuzz corpus (tests/data/fuzz/, with every input the fuzzers found)
 // replays through the description, URDF, overlay and scenario readers without libFuzzer: each
 // input is accepted or rejected with a user-input error (DescriptionError / ScenarioError),
 // never anything else. The CLI rejects NaN / Inf states with exit status 2, and a failing

@@ -1,4 +1,4 @@
-// Interrupted output (issue 8, fault handling): `generate` and `simulate` write each output file
+// Interrupted output (fault handling): `generate` and `simulate` write each output file
 // as name.tmp.PID and rename it into place (generator/cli/cli_common.cpp). A SIGINT / SIGTERM
 // while the temporary exists must leave neither the temporary nor a partial output file.
 //

@@ -1,4 +1,4 @@
-// Run-time faults of the integration are reported, never looped on or divided by (issue 8):
+// Run-time faults of the integration are reported, never looped on or divided by:
 // a finite-time blow-up x' = x^2, x(0) = 1 (x = 1/(1 - t), singular at t = 1) drives dopri5's
 // adaptive step below the resolution of t; integrate_sampled reports that (IntegrationStalled,
 // naming the time) before the sample at t = 2, with x still finite or the report about it, and the
