@@ -51,37 +51,24 @@ ControlResult differenced_control_jacobian(const Controller& controller, int dof
     if (states > 0) dz_block.col(k) = (dz_plus - dz_minus) / (2 * h);
     return ControlResult::success();
   };
+  // Working copies of the arguments; one entry of one of them moves at a time.
   Vector qq = q, vv = qd, zz = z;
-  for (Eigen::Index k = 0; k < dof; ++k) {
-    const double h = step_for(q[k], 1.0);
-    ControlResult s = column(h, [&](double sign, Vector& tau, Vector& dz) {
-      qq[k] = q[k] + sign * h;
-      ControlResult r = evaluate(t, qq, qd, z, tau, dz);
-      qq[k] = q[k];
-      return r;
-    }, J.dtau_dq, J.dzdot_dq, k);
-    if (!s.ok) return s;
-  }
-  for (Eigen::Index k = 0; k < dof; ++k) {
-    const double h = step_for(qd[k], 1.0);
-    ControlResult s = column(h, [&](double sign, Vector& tau, Vector& dz) {
-      vv[k] = qd[k] + sign * h;
-      ControlResult r = evaluate(t, q, vv, z, tau, dz);
-      vv[k] = qd[k];
-      return r;
-    }, J.dtau_dqd, J.dzdot_dqd, k);
-    if (!s.ok) return s;
-  }
-  for (Eigen::Index k = 0; k < states; ++k) {
-    const double h = step_for(z[k], 1.0);
-    ControlResult s = column(h, [&](double sign, Vector& tau, Vector& dz) {
-      zz[k] = z[k] + sign * h;
-      ControlResult r = evaluate(t, q, qd, zz, tau, dz);
-      zz[k] = z[k];
-      return r;
-    }, J.dtau_dz, J.dzdot_dz, k);
-    if (!s.ok) return s;
-  }
+  auto along = [&](Vector& moved, const Vector& at, Eigen::Index count, auto& tau_block, auto& dz_block) {
+    for (Eigen::Index k = 0; k < count; ++k) {
+      const double h = step_for(at[k], 1.0);
+      ControlResult s = column(h, [&](double sign, Vector& tau, Vector& dz) {
+        moved[k] = at[k] + sign * h;
+        ControlResult r = evaluate(t, qq, vv, zz, tau, dz);
+        moved[k] = at[k];
+        return r;
+      }, tau_block, dz_block, k);
+      if (!s.ok) return s;
+    }
+    return ControlResult::success();
+  };
+  if (ControlResult s = along(qq, q, dof, J.dtau_dq, J.dzdot_dq); !s.ok) return s;
+  if (ControlResult s = along(vv, qd, dof, J.dtau_dqd, J.dzdot_dqd); !s.ok) return s;
+  if (ControlResult s = along(zz, z, states, J.dtau_dz, J.dzdot_dz); !s.ok) return s;
   const double ht = step_for(t, 1.0);
   Matrix dtau_dt(dof, 1), dzdot_dt(states, 1);
   ControlResult s = column(ht, [&](double sign, Vector& tau, Vector& dz) {
